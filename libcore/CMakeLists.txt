@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: MIT
+add_library(core STATIC
+  src/box.cpp
+  src/particle_system.cpp
+  src/random/random_stream.cpp
+  src/contact/material.cpp
+  src/neighbor/neighbor_list.cpp
+  src/integrate/time_step.cpp
+  src/observe/block_average.cpp
+  src/observe/time_correlator.cpp
+  src/io/lammps_data.cpp
+  src/prepare/packing.cpp
+)
+add_library(grantherm::core ALIAS core)
+target_include_directories(core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(core PUBLIC cxx_std_20)
+target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE GSL::gsl HDF5::HDF5)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+target_compile_definitions(core PUBLIC GRANTHERM_CODE_VERSION="${GRANTHERM_CODE_VERSION}")
+grantherm_set_warnings(core)
+
+install(TARGETS core EXPORT granthermTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/core DESTINATION include)
+install(EXPORT granthermTargets NAMESPACE grantherm:: DESTINATION lib/cmake/grantherm)

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+/// Orthorhombic periodic box with Lees–Edwards sliding images (flow x, gradient y, vorticity z).
+#pragma once
+
+#include "core/types.hpp"
+
+namespace core {
+
+/// Minimum-image separation of a pair and the number of y-images crossed to reach it.
+struct PairImage {
+    Vec3 dr;        ///< r_i − image(r_j) [m]
+    int yCrossings; ///< n_y: image of j used is r_j + n_y·(offset, L_y, 0)
+};
+
+/// Periodic box with a Lees–Edwards offset (sliding brick, physics.md §4.1).
+///
+/// The image of the cell above (y + L_y) is shifted along x by the offset Δx_LE = γ L_y, where γ
+/// is the cumulative strain. The offset is kept in [0, L_x) so that an unbounded strain costs no
+/// precision; the cumulative strain is tracked separately and never folded.
+/// Velocities handed to this class are peculiar velocities c = v − γ̇ y x̂ (SLLOD convention).
+/// @pre every interaction range (cut-off + skin) < min(length)/2
+class Box {
+public:
+    /// @param length edge lengths (L_x, L_y, L_z) [m], all > 0
+    explicit Box(const Vec3& length);
+
+    const Vec3& length() const { return length_; }
+    double volume() const { return length_.prod(); }
+    /// Lees–Edwards offset of the image above, in [0, L_x) [m].
+    double offset() const { return offset_; }
+    /// Cumulative shear strain γ since the box was made (unfolded, dimensionless).
+    double strain() const { return strain_; }
+
+    /// Advances the shear by a strain increment dγ = γ̇ dt (may be negative).
+    void addStrain(double strainIncrement);
+    /// Sets the cumulative strain (and hence the offset) directly, e.g. when reading a file.
+    void setStrain(double strain);
+
+    /// Rescales all edges by `factor` (isotropic compression/expansion). The offset scales with
+    /// L_x and L_y consistently.
+    void scale(double factor);
+
+    /// Minimum-image separation r_i − image(r_j), with the Lees–Edwards x shift applied for the
+    /// y-images crossed (physics.md §4.1, steps 1–5).
+    PairImage separation(const Vec3& ri, const Vec3& rj) const
+    {
+        Vec3 d = ri - rj;
+        const double ny = std::nearbyint(d.y() * inverseLength_.y());
+        d.x() -= ny * offset_;
+        d.y() -= ny * length_.y();
+        d.x() -= length_.x() * std::nearbyint(d.x() * inverseLength_.x());
+        d.z() -= length_.z() * std::nearbyint(d.z() * inverseLength_.z());
+        return {d, static_cast<int>(ny)};
+    }
+
+    /// Relative peculiar velocity of i and the image of j that `image` describes.
+    /// The image of j in the cell n_y above moves faster by n_y γ̇ L_y; in the peculiar frame this
+    /// is the affine difference γ̇ (y_i − y_j^image) = γ̇ dr_y (physics.md §4.1).
+    Vec3 relativeVelocity(const Vec3& ci, const Vec3& cj, const PairImage& image,
+                          double shearRate) const
+    {
+        Vec3 dv = ci - cj;
+        dv.x() += shearRate * image.dr.y();
+        return dv;
+    }
+
+    /// Streaming (affine) velocity u(y) = γ̇ y x̂ at height y [m/s]; y measured from the bottom
+    /// face, as LAMMPS's compute temp/deform does.
+    Vec3 streamingVelocity(double y, double shearRate) const { return {shearRate * y, 0.0, 0.0}; }
+
+    /// Wraps r into [0, L) in every axis. Crossing a y face shifts x by the offset. Peculiar
+    /// velocities need no correction. `image` counts the periodic images crossed (y and z exactly;
+    /// x includes the offset crossings only through the subsequent x wrap).
+    void wrap(Vec3& r, Vec3i& image) const;
+
+private:
+    Vec3 length_;
+    Vec3 inverseLength_;
+    double offset_ = 0.0;
+    double strain_ = 0.0;
+};
+
+} // namespace core
