@@ -6,6 +6,8 @@ add_library(core STATIC
   src/contact/material.cpp
   src/neighbor/neighbor_list.cpp
   src/integrate/time_step.cpp
+  src/integrate/velocity_verlet.cpp
+  src/observe/thermo.cpp
   src/observe/block_average.cpp
   src/observe/time_correlator.cpp
   src/io/lammps_data.cpp

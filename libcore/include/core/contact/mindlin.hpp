@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+/// Mindlin tangential spring with Coulomb sliding (Cundall–Strack rescale).
+#pragma once
+
+#include "core/contact/contact_geometry.hpp"
+
+#include <cmath>
+
+namespace core::contact {
+
+/// Mindlin no-slip tangential force F_t = −k_t ξ with k_t = 8G*a, a = √(R*δ) (physics.md §2.1),
+/// capped by Coulomb: when |F_t| > μ F_n the spring is rescaled so that |F_t| = μ F_n and the
+/// contact slides (Cundall & Strack 1979); it survives while δ > 0.
+///
+/// ξ is the accumulated tangential displacement of i relative to j. Each step it is first rotated
+/// into the current tangent plane keeping its length (the contact frame turns with the pair), then
+/// incremented by v_t dt. This is LAMMPS pair granular's `mindlin` (total-displacement form), so
+/// runs from the same data file can be compared; the incremental form ΔF = −k_t Δξ differs only
+/// while a changes and is known to create energy in load–unload cycles.
+struct Mindlin {
+    struct Params {
+        double effectiveShearModulus; ///< G* = G/[2(2−ν)] [Pa]
+        double friction;              ///< μ ≥ 0
+    };
+    struct History {
+        Vec3 displacement = Vec3::Zero(); ///< ξ [m], in the tangent plane, i relative to j
+    };
+    static constexpr bool hasHistory = true;
+    static constexpr bool needsRotation = true;
+    Params params;
+
+    /// Tangential stiffness 8G*√(R*δ) [N/m].
+    double stiffness(double overlap, double effectiveRadius) const
+    {
+        return 8.0 * params.effectiveShearModulus * std::sqrt(effectiveRadius * overlap);
+    }
+
+    /// Updates ξ over dt and returns the tangential force on i [N].
+    /// @param normalForce the normal force magnitude on this contact (≥ 0) [N]
+    Vec3 evaluate(const ContactGeometry& g, double normalForce, History& history, double dt) const
+    {
+        Vec3& xi = history.displacement;
+        // Rotate into the current tangent plane, keeping |ξ| (the pair has turned rigidly).
+        const double lengthBefore = xi.norm();
+        xi -= xi.dot(g.normal) * g.normal;
+        const double lengthAfter = xi.norm();
+        if (lengthAfter > 0.0) xi *= lengthBefore / lengthAfter;
+
+        const Vec3 tangentialVelocity =
+            g.relativeVelocity - g.relativeVelocity.dot(g.normal) * g.normal;
+        xi += tangentialVelocity * dt;
+
+        const double kt = stiffness(g.overlap, g.effectiveRadius);
+        Vec3 force = -kt * xi;
+        const double limit = params.friction * normalForce;
+        const double magnitude = force.norm();
+        if (magnitude > limit) {
+            // Slip: the spring stretches no further than the Coulomb cone allows.
+            force *= (magnitude > 0.0 ? limit / magnitude : 0.0);
+            xi = -force / kt;
+        }
+        return force;
+    }
+};
+
+} // namespace core::contact

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+/// Simulation<Law>: particles, box, contact law, neighbour list and contact store stepped together.
+#pragma once
+
+#include "core/box.hpp"
+#include "core/contact/contact_forces.hpp"
+#include "core/integrate/langevin.hpp"
+#include "core/integrate/time_step.hpp"
+#include "core/integrate/velocity_verlet.hpp"
+#include "core/neighbor/neighbor_list.hpp"
+#include "core/particle_system.hpp"
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+namespace core {
+
+/// One MD system with a compiled contact law. Integrates the SLLOD equations with velocity
+/// Verlet, or BAOAB when a Langevin bath is set; the optional drag −b c (emulsion / bubble model,
+/// physics.md §4.2 (ii)) acts on the peculiar velocity. Every force evaluation is checked by the
+/// StabilityMonitor, so a run stops with a diagnosis instead of producing NaN.
+template <class Law>
+class Simulation {
+public:
+    /// @param skin neighbour-list skin [m]; @param timeStep Δt [s] (see integrate::chooseTimeStep)
+    Simulation(ParticleSystem particles, Box box, Law law, double skin, double timeStep)
+        : particles_(std::move(particles)), box_(box), law_(law), neighbors_(skin)
+    {
+        if constexpr (Law::needsRotation) {
+            if (!particles_.hasRotation()) particles_.enableRotation();
+        }
+        setTimeStep(timeStep);
+        integrate::wrapAll(particles_, box_);
+        computeForces(false);
+    }
+
+    ParticleSystem& particles() { return particles_; }
+    const ParticleSystem& particles() const { return particles_; }
+    Box& box() { return box_; }
+    const Box& box() const { return box_; }
+    const Law& law() const { return law_; }
+    const neighbor::NeighborList& neighbors() const { return neighbors_; }
+    contact::ContactStoreFor<Law>& contactStore() { return store_; }
+    integrate::StabilityMonitor& monitor() { return monitor_; }
+
+    double timeStep() const { return dt_; }
+    double shearRate() const { return shearRate_; }
+    double time() const { return time_; }
+    Index stepCount() const { return step_; }
+    /// Summary of the latest force evaluation (energy, virial, contacts only if it observed).
+    const contact::ContactSummary& summary() const { return summary_; }
+    /// Pairs in contact at the latest observing force evaluation.
+    const std::vector<neighbor::Pair>& contactPairs() const { return contactPairs_; }
+
+    void setTimeStep(double dt)
+    {
+        if (!(dt > 0.0) || !std::isfinite(dt)) {
+            std::ostringstream msg;
+            msg << "time step is " << dt << " s; it must be finite and > 0";
+            throw InputError(msg.str());
+        }
+        dt_ = dt;
+        checkDrag();
+    }
+    /// Shear rate γ̇ [1/s] of the Lees–Edwards flow (0: no shear).
+    void setShearRate(double rate)
+    {
+        if (!std::isfinite(rate)) throw InputError("shear rate is not finite");
+        shearRate_ = rate;
+    }
+    /// Drag coefficient b [kg/s] of the force −b c on every particle (0: none).
+    void setDrag(double coefficient)
+    {
+        if (!(coefficient >= 0.0) || !std::isfinite(coefficient)) {
+            std::ostringstream msg;
+            msg << "drag coefficient is " << coefficient << " kg/s; it must be finite and >= 0";
+            throw InputError(msg.str());
+        }
+        drag_ = coefficient;
+        checkDrag();
+    }
+    double drag() const { return drag_; }
+    /// Sets (or, with nullopt, removes) the Langevin bath; its noise comes from its own stream.
+    void setThermostat(std::optional<integrate::Langevin> bath, std::uint64_t seed)
+    {
+        bath_ = bath;
+        if (bath_) noise_.emplace(seed, random::StreamId::Langevin);
+    }
+
+    /// Advances one step. With `observe`, the force evaluation at the new positions also records
+    /// the elastic energy, the virial and the contact pairs.
+    const contact::ContactSummary& step(bool observe = false)
+    {
+        const auto forces = [&] { computeForces(observe); };
+        if (bath_)
+            integrate::baoabStep(particles_, box_, dt_, shearRate_, *bath_, *noise_, forces);
+        else
+            integrate::velocityVerletStep(particles_, box_, dt_, shearRate_, forces);
+        ++step_;
+        time_ += dt_;
+        return summary_;
+    }
+    void run(Index steps)
+    {
+        for (Index s = 0; s < steps; ++s) step(false);
+    }
+    /// Re-evaluates the forces at the current state with observables (tangential springs are
+    /// advanced by v_t dt as at every evaluation; call it only between steps that need it).
+    const contact::ContactSummary& observeNow()
+    {
+        computeForces(true);
+        return summary_;
+    }
+
+private:
+    void computeForces(bool observe)
+    {
+        if (neighbors_.needsRebuild(particles_, box_)) {
+            if constexpr (Law::hasHistory) {
+                const std::vector<neighbor::Pair> previous = neighbors_.pairs();
+                neighbors_.build(particles_, box_);
+                store_.remap(previous, neighbors_.pairs());
+            } else {
+                neighbors_.build(particles_, box_);
+            }
+        }
+        particles_.force.setZero();
+        if constexpr (Law::needsRotation) particles_.torque.setZero();
+        if (observe) {
+            contactPairs_.clear();
+            summary_ = contact::accumulateContactForces<true>(law_, particles_, box_, neighbors_, store_,
+                                                              shearRate_, dt_, &contactPairs_);
+        } else {
+            summary_ = contact::accumulateContactForces<false>(law_, particles_, box_, neighbors_,
+                                                               store_, shearRate_, dt_);
+        }
+        if (drag_ > 0.0) particles_.force.noalias() -= drag_ * particles_.velocity;
+        monitor_.check(summary_, particles_, dt_, step_);
+    }
+
+    void checkDrag() const
+    {
+        // The drag is applied explicitly with half-step velocities: it needs Δt ≪ m/b.
+        constexpr double kMaxDragDt = 0.05;
+        if (drag_ > 0.0 && particles_.size() > 0 &&
+            drag_ * dt_ / particles_.mass.minCoeff() > kMaxDragDt) {
+            std::ostringstream msg;
+            msg << "drag coefficient " << drag_ << " kg/s with time step " << dt_
+                << " s gives b*dt/m_min = " << drag_ * dt_ / particles_.mass.minCoeff()
+                << "; it must stay below " << kMaxDragDt;
+            throw InputError(msg.str());
+        }
+    }
+
+    ParticleSystem particles_;
+    Box box_;
+    Law law_;
+    neighbor::NeighborList neighbors_;
+    [[no_unique_address]] contact::ContactStoreFor<Law> store_;
+    integrate::StabilityMonitor monitor_;
+    contact::ContactSummary summary_;
+    std::vector<neighbor::Pair> contactPairs_;
+    std::optional<integrate::Langevin> bath_;
+    std::optional<random::RandomStream> noise_;
+    double dt_ = 0.0;
+    double shearRate_ = 0.0;
+    double drag_ = 0.0;
+    double time_ = 0.0;
+    Index step_ = 0;
+};
+
+} // namespace core
