@@ -1,3 +1,9 @@
+# SPDX-License-Identifier: MIT
+add_library(shear_md_config STATIC shear_md_config.cpp)
+target_include_directories(shear_md_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shear_md_config PUBLIC grantherm::core Boost::program_options)
+grantherm_set_warnings(shear_md_config)
+
 add_executable(shear_md main.cpp)
-target_link_libraries(shear_md PRIVATE grantherm::core Boost::program_options)
+target_link_libraries(shear_md PRIVATE shear_md_config)
 grantherm_set_warnings(shear_md)

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+/// Block averages of correlated time series: streaming blocks, fixed blocks and Flyvbjerg–Petersen.
+#pragma once
+
+#include "core/observe/running_stats.hpp"
+#include "core/types.hpp"
+
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace core::observe {
+
+/// A mean with its standard error, obtained from the spread of block means.
+struct Estimate {
+    double mean;          ///< mean of the series [units of the samples]
+    double standardError; ///< standard error of the mean [units of the samples]; NaN if unknown
+    Index blocks;         ///< number of block means behind standardError
+};
+
+/// One level of a Flyvbjerg–Petersen blocking analysis.
+struct BlockingLevel {
+    Index blockSize;           ///< samples per block, 2^level
+    Index blocks;              ///< number of blocks at this level
+    double standardError;      ///< sd(block means)/sqrt(blocks) [units of the samples]
+    double standardErrorError; ///< standardError/sqrt(2(blocks − 1)), its own sampling error
+};
+
+/// Streaming non-overlapping block ("window") averages of a correlated series. Samples are summed
+/// in arrival order; when samplesPerBlock of them have arrived the block closes with mean
+/// (Σ x)/samplesPerBlock. Error bars come from the closed block means only, so they are valid when
+/// a block spans many correlation times. The samples of an unfinished block enter sampleStats()
+/// but not estimate().
+class BlockAverage {
+public:
+    /// @pre samplesPerBlock ≥ 1 (throws InputError otherwise).
+    explicit BlockAverage(Index samplesPerBlock);
+
+    /// Adds one sample; returns the block mean if this sample closed a block.
+    std::optional<double> add(double x);
+
+    /// Means of the closed blocks, oldest first.
+    const std::vector<double>& blockMeans() const noexcept { return blockMeans_; }
+
+    /// Mean of the closed block means and sd(block means)/sqrt(nBlocks). The mean is NaN with no
+    /// closed block, the standard error NaN with fewer than 2.
+    Estimate estimate() const noexcept;
+
+    /// Statistics of every sample added, including the unfinished block. Its naive standard error
+    /// assumes independent samples; use estimate() for correlated data.
+    const RunningStats& sampleStats() const noexcept { return samples_; }
+
+    /// Samples per block, as given to the constructor.
+    Index samplesPerBlock() const noexcept { return samplesPerBlock_; }
+
+private:
+    Index samplesPerBlock_;
+    Index partialCount_ = 0;
+    double partialSum_ = 0.0;
+    std::vector<double> blockMeans_;
+    RunningStats blockStats_;
+    RunningStats samples_;
+};
+
+/// Splits series into nBlocks contiguous blocks of floor(n/nBlocks) samples and returns the mean of
+/// the block means with sd(block means)/sqrt(nBlocks). The n mod nBlocks samples left over are
+/// dropped at the START of the series, so the most recent data are kept (the start is where any
+/// residual transient sits). Standard error is NaN for nBlocks = 1.
+/// @pre 1 ≤ nBlocks ≤ series.size() (throws InputError otherwise).
+Estimate estimateFromBlocks(std::span<const double> series, Index nBlocks);
+
+/// Flyvbjerg–Petersen blocking analysis (J. Chem. Phys. 91, 461 (1989)): level 0 is the series
+/// itself; each further level averages adjacent pairs of the previous one, dropping the OLDEST
+/// element when their number is odd, so that level k holds the floor(n/2^k) most recent blocks of
+/// 2^k samples. Levels are reported while they hold at least 4 blocks.
+/// @pre series.size() ≥ 4 (throws InputError otherwise).
+std::vector<BlockingLevel> blockingAnalysis(std::span<const double> series);
+
+/// Mean of the whole series and the standard error at the plateau of blockingAnalysis(). Rule: the
+/// chosen level is the first k whose successor does not grow by more than k's own error,
+///     standardError[k+1] − standardError[k] ≤ standardErrorError[k].
+/// For correlations that decay exponentially the growth per level roughly halves, so the
+/// remaining underestimate at the chosen level is at most about 2·standardErrorError[k]. If no
+/// level qualifies (the series is too short for its correlation time) the standard error is NaN
+/// and blocks is 0.
+/// @pre series.size() ≥ 4 (throws InputError otherwise).
+Estimate plateauEstimate(std::span<const double> series);
+
+} // namespace core::observe
