@@ -1,1 +1,184 @@
-// placeholder
+// SPDX-License-Identifier: MIT
+/// Lees–Edwards + SLLOD: force-free kinematics, affine co-motion of contacts, linear flow profile.
+#include "core/contact/contact_forces.hpp"
+#include "core/integrate/time_step.hpp"
+#include "core/observe/thermo.hpp"
+#include "core/simulation.hpp"
+
+#include "scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using core::Box;
+using core::Index;
+using core::ParticleSystem;
+using core::Simulation;
+using core::Vec3;
+using core::contact::FrictionlessHertz;
+using core::contact::HertzMindlin;
+
+namespace {
+constexpr double kRoundoff = 1e-12;
+
+ParticleSystem twoSpheres(const Vec3& ri, const Vec3& rj, double radius)
+{
+    ParticleSystem ps(2);
+    ps.position.col(0) = ri;
+    ps.position.col(1) = rj;
+    ps.setSpheres(Eigen::Vector2d(radius, radius), Eigen::Vector2i(1, 1), 2500.0);
+    return ps;
+}
+} // namespace
+
+TEST(SllodKinematics, ForceFreeParticleFollowsTheExactSolution)
+{
+    // Far-apart spheres exert no force: c_x(t) = c_x(0) − γ̇ t c_y(0), c_y constant, exactly;
+    // the lab-frame position advances by ∫(c_x + γ̇ y) dt across the sliding boundary.
+    const double radius = 50e-6;
+    const double length = 2e-3;
+    ParticleSystem ps = twoSpheres(Vec3(1e-3, 1.9e-3, 1e-3), Vec3(0.2e-3, 0.5e-3, 0.3e-3), radius);
+    ps.velocity.col(0) = Vec3(0.01, 0.02, -0.005);
+    const auto glass = test::glass();
+    const double rate = 50.0;
+    Simulation<FrictionlessHertz> sim(ps, Box(Vec3::Constant(length)), test::frictionless(glass), 1e-5, 1e-6);
+    sim.setShearRate(rate);
+    const Vec3 c0 = sim.particles().velocity.col(0);
+    const Vec3 r0 = sim.particles().position.col(0);
+    const Index steps = 6000; // t = 6 ms: Δy = 0.12 mm crosses the top face once
+    sim.run(steps);
+    const double t = sim.time();
+    const Vec3 c = sim.particles().velocity.col(0);
+    EXPECT_NEAR(c.x(), c0.x() - rate * t * c0.y(), kRoundoff);
+    EXPECT_NEAR(c.y(), c0.y(), kRoundoff);
+    EXPECT_NEAR(c.z(), c0.z(), kRoundoff);
+    // Unwrapped y from the image count; x displacement of the affine flow plus the peculiar part.
+    const auto image = sim.particles().image.col(0);
+    const double y = sim.particles().position(1, 0) + image.y() * length;
+    EXPECT_NEAR(y, r0.y() + c0.y() * t, 1e-15);
+    EXPECT_EQ(image.y(), 1); // crossed the top face
+    // Exact x(t) in the image frame: x0 + c0x t − ½γ̇ c0y t² + γ̇ (y0 t + ½ c0y t²) = x0 + c0x t + γ̇ y0 t.
+    // Crossing the top face shifted x by −offset(t_cross) while the particle kept moving with the
+    // flow of its new height; relative to the sliding image frame the position is continuous, so
+    // x + offset(t) (one crossing) matches the exact x modulo L_x.
+    const double exactX = r0.x() + c0.x() * t + rate * r0.y() * t;
+    const double wrappedX = sim.particles().position(0, 0) + sim.box().offset();
+    const double difference = std::remainder(wrappedX - exactX, length);
+    EXPECT_NEAR(difference, 0.0, 1e-15);
+}
+
+TEST(SllodKinematics, PairOfTouchingSpheresCoMovingWithTheFlowKeepsZeroTangentialHistory)
+{
+    // Two touching spheres at the same height (separation along z, straddling the z faces) move
+    // with the affine flow: their relative velocity is exactly zero, so no tangential spring grows.
+    const double radius = 50e-6;
+    const double length = 1e-3;
+    const double overlap = 1e-7;
+    ParticleSystem ps = twoSpheres(Vec3(0.5e-3, 0.999e-3, radius - 0.5 * overlap),
+                                   Vec3(0.5e-3, 0.999e-3, length - radius + 0.5 * overlap), radius);
+    auto glass = test::glass(0.2);
+    glass.friction = 0.5;
+    Simulation<HertzMindlin> sim(ps, Box(Vec3::Constant(length)), test::frictional(glass), 1e-5, 1e-9);
+    sim.setShearRate(1e3);
+    for (int s = 0; s < 200; ++s) {
+        sim.step();
+        // The normal force pushes them apart along z only: x and y peculiar velocities stay zero.
+    }
+    const auto& store = sim.contactStore();
+    ASSERT_EQ(store.size(), 1u);
+    EXPECT_EQ(store[0].displacement.norm(), 0.0);
+    EXPECT_EQ(sim.particles().velocity(0, 0), 0.0);
+}
+
+TEST(SllodKinematics, TangentialHistoryAcrossTheShearBoundaryGrowsWithTheAffineVelocityOnly)
+{
+    // A pair straddling the y faces, normal along y: the true relative (contact) velocity is the
+    // affine γ̇ r x̂, not γ̇ (r − L_y). One force evaluation must add exactly γ̇ r dt to the spring.
+    const double radius = 50e-6;
+    const double length = 1e-3;
+    const double overlap = 2e-7;
+    const double r = 2 * radius - overlap;
+    ParticleSystem ps = twoSpheres(Vec3(0.5e-3, 0.5 * r, 0.5e-3), Vec3(0.5e-3, length - 0.5 * r, 0.5e-3), radius);
+    ps.enableRotation();
+    const auto glass = test::glass();
+    Box box(Vec3::Constant(length));
+    const auto law = test::frictional(glass);
+    core::neighbor::NeighborList list(1e-5);
+    list.build(ps, box);
+    core::contact::ContactStoreFor<HertzMindlin> store;
+    store.remap({}, list.pairs());
+    const double rate = 300.0;
+    const double dt = 1e-9;
+    core::contact::accumulateContactForces<false>(law, ps, box, list, store, rate, dt);
+    ASSERT_EQ(store.size(), 1u);
+    EXPECT_NEAR(store[0].displacement.x(), rate * r * dt, 1e-9 * rate * r * dt);
+    EXPECT_NEAR(store[0].displacement.y(), 0.0, 1e-24);
+}
+
+namespace {
+
+/// Shears a packing from data/packings at `rateInTau`/τ for `strain` and returns the least-squares
+/// slope of ⟨v_x⟩(y) (8 slabs, the first fifth of the run discarded) divided by the shear rate.
+double profileSlopeOverRate(const char* file, double rateInTau, double strain, double dragInTau)
+{
+    const auto glass = test::glass(0.2);
+    const auto units = core::io::hertzReducedUnits(1e-4, glass.density, glass.effectiveModulus());
+    const double rate = rateInTau / units.time;
+    auto data = test::readPacking(file, glass, rate); // peculiar velocities
+    Simulation<FrictionlessHertz> probe(data.particles, data.box, test::frictionless(glass), 1e-5, 1e-12);
+    const double maxOverlap = probe.summary().maxRelativeOverlap * 2.0 * data.particles.radius.maxCoeff();
+    const double dt = core::integrate::chooseTimeStep(glass, data.particles, 1.5 * maxOverlap);
+    Simulation<FrictionlessHertz> sim(data.particles, data.box, test::frictionless(glass), 1e-5, dt);
+    sim.setShearRate(rate);
+    sim.setDrag(dragInTau * units.mass / units.time);
+    const auto steps = static_cast<Index>(strain / (rate * dt));
+    constexpr int kBins = 8;
+    std::vector<double> profile(kBins, 0.0);
+    int samples = 0;
+    for (Index s = 1; s <= steps; ++s) {
+        sim.step();
+        if (s > steps / 5 && s % 50 == 0) {
+            const auto now = core::observe::velocityProfile(sim.particles(), sim.box(), rate, kBins);
+            for (int b = 0; b < kBins; ++b) profile[static_cast<std::size_t>(b)] += now[static_cast<std::size_t>(b)];
+            ++samples;
+        }
+    }
+    const double height = sim.box().length().y();
+    double sy = 0, sv = 0, syy = 0, syv = 0;
+    for (int b = 0; b < kBins; ++b) {
+        const double y = (b + 0.5) * height / kBins;
+        const double v = profile[static_cast<std::size_t>(b)] / samples;
+        sy += y;
+        sv += v;
+        syy += y * y;
+        syv += y * v;
+    }
+    return (kBins * syv - sy * sv) / (kBins * syy - sy * sy) / rate;
+}
+
+} // namespace
+
+TEST(LeesEdwardsFlow, EmulsionWithDragHasALinearVelocityProfile)
+{
+    // The N = 200 drag system of the anchors (b = 1 m_unit/τ, the mean-field drag −b(v − γ̇y x̂)),
+    // at the anchor's rate 1e-3/τ for a strain of 0.1. The drag relaxes non-affine velocities in
+    // m/b ≈ τ/2 ≪ the strain time 1/γ̇ = 1000 τ, so the mean profile must be the imposed one.
+    const double slope = profileSlopeOverRate("sheared_drag_N200_phi0.66.data", 1e-3, 0.1, 1.0);
+    std::cout << "emulsion velocity profile slope / shear rate = " << slope << "\n";
+    // Non-affine velocities of ~25 particles per slab averaged over ~1600 samples: a few per cent.
+    constexpr double kProfileTolerance = 0.05;
+    EXPECT_NEAR(slope, 1.0, kProfileTolerance);
+}
+
+TEST(LeesEdwardsFlow, GranularPackingWithoutDragHasALinearVelocityProfile)
+{
+    // The frictionless φ = 0.6623 packing, contact damping only, at 10× the anchor's rate
+    // (I ≈ 5e-3) for a strain of 0.2: boundary-driven flow is transmitted through the contacts.
+    const double slope = profileSlopeOverRate("sheared_f0_phi0.6623.data", 1e-2, 0.2, 0.0);
+    std::cout << "granular velocity profile slope / shear rate = " << slope << "\n";
+    // Non-affine rearrangements make the mean profile noisy on a strain of 0.2; 10% still tells a
+    // linear profile from a shear band (slope 2 in half the box) or a dead boundary (slope 0).
+    constexpr double kProfileTolerance = 0.10;
+    EXPECT_NEAR(slope, 1.0, kProfileTolerance);
+}
