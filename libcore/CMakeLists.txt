@@ -11,6 +11,9 @@ add_library(core STATIC
   src/observe/block_average.cpp
   src/observe/time_correlator.cpp
   src/io/lammps_data.cpp
+  src/io/h5_file.cpp
+  src/io/h5md_writer.cpp
+  src/io/extxyz.cpp
   src/prepare/packing.cpp
 )
 add_library(grantherm::core ALIAS core)

@@ -14,9 +14,11 @@ add_executable(unit_tests
   unit/time_correlator_test.cpp
   unit/lammps_data_test.cpp
   unit/random_stream_test.cpp
+  unit/h5_file_test.cpp
+  unit/h5md_writer_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
-target_link_libraries(unit_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
+target_link_libraries(unit_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl HDF5::HDF5)
 target_compile_definitions(unit_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
