@@ -17,6 +17,7 @@ Box::Box(const Vec3& length) : length_(length)
         }
     }
     inverseLength_ = length_.cwiseInverse();
+    halfLength_ = 0.5 * length_;
 }
 
 void Box::addStrain(double strainIncrement)
@@ -41,11 +42,13 @@ void Box::scale(double factor)
 {
     length_ *= factor;
     inverseLength_ = length_.cwiseInverse();
+    halfLength_ = 0.5 * length_;
     offset_ *= factor;
 }
 
 void Box::wrap(Vec3& r, Vec3i& image) const
 {
+    if ((r.array() >= 0.0).all() && (r.array() < length_.array()).all()) return; // nearly always
     // y first: crossing the top (bottom) face moves the particle into the image cell below
     // (above), which is displaced by −offset (+offset) along x.
     const double ny = std::floor(r.y() * inverseLength_.y());

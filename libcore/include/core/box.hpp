@@ -42,15 +42,30 @@ public:
 
     /// Minimum-image separation r_i − image(r_j), with the Lees–Edwards x shift applied for the
     /// y-images crossed (physics.md §4.1, steps 1–5).
+    /// @pre r_i and r_j lie in the box, [0, L) per axis (the integrator wraps every step); then
+    ///      each component of r_i − r_j is within (−L, L) and one comparison per face replaces
+    ///      the rounding calls of the general formula (they were 5% of a step).
     PairImage separation(const Vec3& ri, const Vec3& rj) const
     {
         Vec3 d = ri - rj;
-        const double ny = std::nearbyint(d.y() * inverseLength_.y());
-        d.x() -= ny * offset_;
-        d.y() -= ny * length_.y();
-        d.x() -= length_.x() * std::nearbyint(d.x() * inverseLength_.x());
-        d.z() -= length_.z() * std::nearbyint(d.z() * inverseLength_.z());
-        return {d, static_cast<int>(ny)};
+        int ny = 0;
+        if (d.y() > halfLength_.y()) {
+            ny = 1;
+            d.y() -= length_.y();
+            d.x() -= offset_;
+        } else if (d.y() < -halfLength_.y()) {
+            ny = -1;
+            d.y() += length_.y();
+            d.x() += offset_;
+        }
+        // After the offset shift d_x is within (−2L_x, 2L_x): at most two folds.
+        while (d.x() > halfLength_.x()) d.x() -= length_.x();
+        while (d.x() < -halfLength_.x()) d.x() += length_.x();
+        if (d.z() > halfLength_.z())
+            d.z() -= length_.z();
+        else if (d.z() < -halfLength_.z())
+            d.z() += length_.z();
+        return {d, ny};
     }
 
     /// Relative peculiar velocity of i and the image of j that `image` describes.
@@ -75,6 +90,7 @@ public:
 
 private:
     Vec3 length_;
+    Vec3 halfLength_;
     Vec3 inverseLength_;
     double offset_ = 0.0;
     double strain_ = 0.0;

@@ -29,8 +29,9 @@ double collectiveOmegaDt(const contact::ContactSummary& summary, double dt)
 void StabilityMonitor::check(const contact::ContactSummary& summary, const ParticleSystem& particles,
                              double dt, Index step) const
 {
-    if (!particles.velocity.allFinite() || !particles.position.allFinite() ||
-        !particles.force.allFinite()) {
+    // A NaN or infinity anywhere makes these sums non-finite: one vectorised pass instead of a
+    // test per element; the particle is looked up only when something is wrong.
+    if (!std::isfinite(particles.velocity.sum() + particles.position.sum() + particles.force.sum())) {
         for (Index p = 0; p < particles.size(); ++p) {
             if (!particles.velocity.col(p).allFinite() || !particles.position.col(p).allFinite() ||
                 !particles.force.col(p).allFinite()) {

@@ -8,16 +8,23 @@ namespace core::integrate {
 void kick(ParticleSystem& particles, double h, double shearRate)
 {
     const Index n = particles.size();
+    double* c = particles.velocity.data();
+    const double* f = particles.force.data();
+    const double* invMass = particles.inverseMass.data();
     for (Index p = 0; p < n; ++p) {
-        auto c = particles.velocity.col(p);
-        const double invMass = particles.inverseMass[p];
-        c.x() += h * (particles.force(0, p) * invMass - shearRate * c.y());
-        c.y() += h * particles.force(1, p) * invMass;
-        c.z() += h * particles.force(2, p) * invMass;
+        const double hm = h * invMass[p];
+        const Index k = 3 * p;
+        c[k] += hm * f[k] - h * shearRate * c[k + 1]; // SLLOD: −γ̇ c_y on the flow component
+        c[k + 1] += hm * f[k + 1];
+        c[k + 2] += hm * f[k + 2];
     }
     if (particles.hasRotation()) {
-        for (Index p = 0; p < n; ++p)
-            particles.angularVelocity.col(p) += (h / particles.inertia[p]) * particles.torque.col(p);
+        double* w = particles.angularVelocity.data();
+        const double* t = particles.torque.data();
+        for (Index p = 0; p < n; ++p) {
+            const double hi = h / particles.inertia[p];
+            for (Index a = 3 * p; a < 3 * p + 3; ++a) w[a] += hi * t[a];
+        }
     }
 }
 

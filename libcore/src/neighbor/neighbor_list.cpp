@@ -36,6 +36,16 @@ void NeighborList::build(const ParticleSystem& particles, const Box& box)
         buildAllPairs(particles, box);
     else
         buildFromCells(particles, box, cells);
+    constants_.resize(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const Index i = pairs_[k].i;
+        const Index j = pairs_[k].j;
+        const double sum = particles.radius[i] + particles.radius[j];
+        const double massSum = particles.mass[i] + particles.mass[j];
+        constants_[k] = {sum, 1.0 / sum, particles.radius[i] * particles.radius[j] / sum,
+                         particles.mass[i] * particles.mass[j] / massSum,
+                         massSum / (particles.mass[i] * particles.mass[j])};
+    }
     referencePosition_ = particles.position;
     referenceStrain_ = box.strain();
     ++builds_;

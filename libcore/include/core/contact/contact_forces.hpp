@@ -37,26 +37,27 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
 {
     ContactSummary summary;
     const auto& pairs = neighbors.pairs();
+    const auto& constants = neighbors.constants();
     const double* radius = particles.radius.data();
-    const double* mass = particles.mass.data();
+    std::size_t worstSlot = pairs.size();
     for (std::size_t slot = 0; slot < pairs.size(); ++slot) {
         const Index i = pairs[slot].i;
         const Index j = pairs[slot].j;
+        const neighbor::PairConstants& pc = constants[slot];
         const PairImage image = box.separation(particles.position.col(i), particles.position.col(j));
-        const double contactDistance = radius[i] + radius[j];
         const double distanceSquared = image.dr.squaredNorm();
-        if (distanceSquared >= contactDistance * contactDistance) {
+        if (distanceSquared >= pc.contactDistance * pc.contactDistance) {
             if constexpr (Law::hasHistory) store[slot] = typename Law::History{};
             continue;
         }
         const double distance = std::sqrt(distanceSquared);
-        const double overlap = contactDistance - distance;
+        const double overlap = pc.contactDistance - distance;
 
         ContactGeometry g;
-        g.normal = image.dr / distance;
+        g.normal = image.dr * (1.0 / distance);
         g.overlap = overlap;
-        g.effectiveRadius = radius[i] * radius[j] / contactDistance;
-        g.effectiveMass = mass[i] * mass[j] / (mass[i] + mass[j]);
+        g.effectiveRadius = pc.effectiveRadius;
+        g.effectiveMass = pc.effectiveMass;
         g.armI = radius[i] - 0.5 * overlap;
         g.armJ = radius[j] - 0.5 * overlap;
         g.relativeVelocity = box.relativeVelocity(particles.velocity.col(i), particles.velocity.col(j),
@@ -78,19 +79,25 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
             particles.torque.col(j) += cf.torqueJ;
         }
 
-        const double relativeOverlap = overlap / contactDistance;
+        // Monitor extremes, kept without divisions: overlap relative to the contact distance and
+        // k_n/m*, both from the per-pair constants.
+        const double relativeOverlap = overlap * pc.inverseContactDistance;
         if (relativeOverlap > summary.maxRelativeOverlap) {
             summary.maxRelativeOverlap = relativeOverlap;
-            summary.worstI = i;
-            summary.worstJ = j;
+            worstSlot = slot;
         }
-        summary.maxStiffnessPerMass = std::max(summary.maxStiffnessPerMass, cf.normalStiffness / g.effectiveMass);
+        summary.maxStiffnessPerMass =
+            std::max(summary.maxStiffnessPerMass, cf.normalStiffness * pc.inverseEffectiveMass);
         if constexpr (kObserve) {
             summary.elasticEnergy += law.energy(g);
             summary.virial.noalias() += image.dr * cf.force.transpose();
             ++summary.contacts;
             if (contactPairs) contactPairs->push_back(pairs[slot]);
         }
+    }
+    if (worstSlot < pairs.size()) {
+        summary.worstI = pairs[worstSlot].i;
+        summary.worstJ = pairs[worstSlot].j;
     }
     return summary;
 }

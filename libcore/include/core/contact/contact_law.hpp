@@ -29,7 +29,8 @@ struct ContactLaw {
     Tangential tangential;
 
     /// Contact force on i for geometry g; updates the tangential history over dt.
-    ContactForce evaluate(const ContactGeometry& g, History& history, double dt) const
+    /// Always inlined into the pair loop: a call per pair costs more than the formula.
+    [[gnu::always_inline]] ContactForce evaluate(const ContactGeometry& g, History& history, double dt) const
     {
         const NormalForce fn = normal.evaluate(g);
         ContactForce out{fn.magnitude * g.normal, Vec3::Zero(), Vec3::Zero(), fn.stiffness};

@@ -44,13 +44,14 @@ struct Hertz {
 
     /// Elastic + viscous normal force on i along +n; clamped at zero so that a separating pair
     /// never attracts (LAMMPS' pair granular without limit_damping does not clamp).
-    NormalForce evaluate(const ContactGeometry& g) const
+    [[gnu::always_inline]] NormalForce evaluate(const ContactGeometry& g) const
     {
         const double contactRadius = std::sqrt(g.effectiveRadius * g.overlap); // a
         const double k = 2.0 * params.effectiveModulus * contactRadius;
         const double elastic = (2.0 / 3.0) * k * g.overlap;
         const double normalSpeed = g.relativeVelocity.dot(g.normal); // < 0 when approaching
         const double viscous = -2.0 * params.dampingRatio * std::sqrt(g.effectiveMass * k) * normalSpeed;
+        // (One sqrt for a and one for √(m* k): the fourth root δ^{1/4} has no cheaper form.)
         return {std::max(elastic + viscous, 0.0), k};
     }
 };

@@ -37,14 +37,15 @@ struct Mindlin {
 
     /// Updates ξ over dt and returns the tangential force on i [N].
     /// @param normalForce the normal force magnitude on this contact (≥ 0) [N]
-    Vec3 evaluate(const ContactGeometry& g, double normalForce, History& history, double dt) const
+    [[gnu::always_inline]] Vec3 evaluate(const ContactGeometry& g, double normalForce, History& history,
+                                         double dt) const
     {
         Vec3& xi = history.displacement;
         // Rotate into the current tangent plane, keeping |ξ| (the pair has turned rigidly).
-        const double lengthBefore = xi.norm();
+        const double lengthBefore2 = xi.squaredNorm();
         xi -= xi.dot(g.normal) * g.normal;
-        const double lengthAfter = xi.norm();
-        if (lengthAfter > 0.0) xi *= lengthBefore / lengthAfter;
+        const double lengthAfter2 = xi.squaredNorm();
+        if (lengthAfter2 > 0.0) xi *= std::sqrt(lengthBefore2 / lengthAfter2);
 
         const Vec3 tangentialVelocity =
             g.relativeVelocity - g.relativeVelocity.dot(g.normal) * g.normal;
@@ -53,10 +54,10 @@ struct Mindlin {
         const double kt = stiffness(g.overlap, g.effectiveRadius);
         Vec3 force = -kt * xi;
         const double limit = params.friction * normalForce;
-        const double magnitude = force.norm();
-        if (magnitude > limit) {
+        const double magnitude2 = force.squaredNorm();
+        if (magnitude2 > limit * limit) {
             // Slip: the spring stretches no further than the Coulomb cone allows.
-            force *= (magnitude > 0.0 ? limit / magnitude : 0.0);
+            force *= limit / std::sqrt(magnitude2);
             xi = -force / kt;
         }
         return force;

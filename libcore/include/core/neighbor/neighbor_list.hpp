@@ -18,6 +18,16 @@ struct Pair {
     auto operator<=>(const Pair&) const = default;
 };
 
+/// Geometric constants of a listed pair, computed once per build so the pair loop needs no
+/// division for them (they were a third of the arithmetic of a contact).
+struct PairConstants {
+    double contactDistance;        ///< R_i + R_j [m]
+    double inverseContactDistance; ///< 1/(R_i + R_j) [1/m]
+    double effectiveRadius;        ///< R* = R_i R_j/(R_i + R_j) [m]
+    double effectiveMass;          ///< m* = m_i m_j/(m_i + m_j) [kg]
+    double inverseEffectiveMass;   ///< 1/m* [1/kg]
+};
+
 /// Half Verlet list: every pair with r < R_i + R_j + skin, sorted by (i, j).
 ///
 /// Built in O(N) from a cell list whose cells are at least (2 R_max + skin) wide. Rows of cells
@@ -42,6 +52,8 @@ public:
     bool needsRebuild(const ParticleSystem& particles, const Box& box) const;
 
     const std::vector<Pair>& pairs() const { return pairs_; }
+    /// Constants of pairs()[k], in the same order.
+    const std::vector<PairConstants>& constants() const { return constants_; }
     double skin() const { return skin_; }
     /// Number of builds so far.
     Index builds() const { return builds_; }
@@ -53,6 +65,7 @@ private:
     double skin_;
     double maxRadius_ = 0.0;
     std::vector<Pair> pairs_;
+    std::vector<PairConstants> constants_;
     Eigen::Matrix3Xd referencePosition_;
     double referenceStrain_ = 0.0;
     Index builds_ = 0;
