@@ -125,3 +125,33 @@ TEST(StiffCases, ContactsJustFormedAndDeepestGiveFiniteCorrectForces)
         EXPECT_EQ((ps.force.col(0) + ps.force.col(1)).norm(), 0.0);
     }
 }
+
+TEST(Restart, StateRestoredMidRunContinuesBitIdentically)
+{
+    // Frictional shear with damping: run 2n steps straight, and n steps + state() + fromState()
+    // + n steps. Springs, pair order and rebuild timing must all carry over: the results must be
+    // equal bit for bit, not just close.
+    auto glass = test::glass(0.2);
+    const auto units = core::io::hertzReducedUnits(1e-4, glass.density, glass.effectiveModulus());
+    const double rate = 1e-2 / units.time; // fast, so that the list is rebuilt in both halves
+    auto data = test::readPacking("sheared_f1_phi0.6623.data", glass, rate);
+    const double dt = 1e-3 * units.time;
+    const auto law = test::frictional(glass);
+    Simulation<HertzMindlin> straight(data.particles, data.box, law, 1e-5, dt);
+    straight.setShearRate(rate);
+    Simulation<HertzMindlin> first(data.particles, data.box, law, 1e-5, dt);
+    first.setShearRate(rate);
+    const Index n = 1500;
+    straight.run(2 * n);
+    first.run(n);
+    const core::SimulationState saved = first.state();
+    auto resumed = Simulation<HertzMindlin>::fromState(saved, law);
+    resumed.run(n);
+    EXPECT_GT(straight.neighbors().builds(), saved.neighbors.builds);
+    EXPECT_EQ(resumed.neighbors().builds(), straight.neighbors().builds());
+    EXPECT_TRUE((resumed.particles().position.array() == straight.particles().position.array()).all());
+    EXPECT_TRUE((resumed.particles().velocity.array() == straight.particles().velocity.array()).all());
+    EXPECT_TRUE((resumed.particles().angularVelocity.array() == straight.particles().angularVelocity.array()).all());
+    EXPECT_EQ(resumed.box().offset(), straight.box().offset());
+    EXPECT_EQ(resumed.time(), straight.time());
+}

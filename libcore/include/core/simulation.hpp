@@ -11,11 +11,31 @@
 #include "core/particle_system.hpp"
 
 #include <cmath>
+#include <string>
 #include <optional>
 #include <sstream>
 #include <vector>
 
 namespace core {
+
+/// The complete dynamical state of a Simulation, for checkpoints: restoring it and stepping on
+/// gives bit-identical results to never having stopped (forces, contact springs, the neighbour
+/// list's pair order and reference, and the noise generator are all part of it).
+struct SimulationState {
+    ParticleSystem particles;
+    Box box{Vec3::Ones()};
+    double timeStep = 0.0;
+    double shearRate = 0.0;
+    double drag = 0.0;
+    double time = 0.0;
+    Index step = 0;
+    double skin = 0.0;
+    neighbor::NeighborList::State neighbors;
+    std::vector<double> history;   ///< contact-store slots as raw doubles (empty without history)
+    std::optional<integrate::Langevin> bath;
+    std::uint64_t bathSeed = 0;
+    std::vector<unsigned char> noise; ///< generator state of the Langevin stream
+};
 
 /// One MD system with a compiled contact law. Integrates the SLLOD equations with velocity
 /// Verlet, or BAOAB when a Langevin bath is set; the optional drag −b c (emulsion / bubble model,
@@ -34,6 +54,58 @@ public:
         setTimeStep(timeStep);
         integrate::wrapAll(particles_, box_);
         computeForces(false);
+    }
+
+    /// Continues from a saved state without evaluating forces (that would advance the springs).
+    static Simulation fromState(const SimulationState& state, Law law)
+    {
+        Simulation sim(state.particles, state.box, law, state.skin);
+        sim.dt_ = state.timeStep;
+        sim.shearRate_ = state.shearRate;
+        sim.drag_ = state.drag;
+        sim.time_ = state.time;
+        sim.step_ = state.step;
+        sim.neighbors_.restore(state.neighbors, sim.particles_);
+        if constexpr (Law::hasHistory) {
+            using History = typename Law::History;
+            constexpr std::size_t perSlot = History::kValues;
+            if (state.history.size() != perSlot * state.neighbors.pairs.size())
+                throw InputError("checkpoint: contact history has " + std::to_string(state.history.size()) +
+                                 " values for " + std::to_string(state.neighbors.pairs.size()) + " pairs");
+            std::vector<History> slots(state.neighbors.pairs.size());
+            for (std::size_t k = 0; k < slots.size(); ++k) slots[k].load(state.history.data() + perSlot * k);
+            sim.store_.restore(std::move(slots));
+        }
+        if (state.bath) {
+            sim.setThermostat(state.bath, state.bathSeed);
+            sim.noise_->setState(state.noise);
+        }
+        return sim;
+    }
+
+    /// The state to checkpoint (see SimulationState).
+    SimulationState state() const
+    {
+        SimulationState out;
+        out.particles = particles_;
+        out.box = box_;
+        out.timeStep = dt_;
+        out.shearRate = shearRate_;
+        out.drag = drag_;
+        out.time = time_;
+        out.step = step_;
+        out.skin = neighbors_.skin();
+        out.neighbors = neighbors_.state();
+        if constexpr (Law::hasHistory) {
+            const auto& slots = store_.slots();
+            constexpr std::size_t perSlot = Law::History::kValues;
+            out.history.resize(slots.size() * perSlot);
+            for (std::size_t k = 0; k < slots.size(); ++k) slots[k].save(out.history.data() + perSlot * k);
+        }
+        out.bath = bath_;
+        out.bathSeed = bathSeed_;
+        if (noise_) out.noise = noise_->state();
+        return out;
     }
 
     ParticleSystem& particles() { return particles_; }
@@ -86,6 +158,7 @@ public:
     void setThermostat(std::optional<integrate::Langevin> bath, std::uint64_t seed)
     {
         bath_ = bath;
+        bathSeed_ = seed;
         if (bath_) noise_.emplace(seed, random::StreamId::Langevin);
     }
 
@@ -115,6 +188,12 @@ public:
     }
 
 private:
+    /// For fromState(): everything set by the caller, no force evaluation.
+    Simulation(ParticleSystem particles, Box box, Law law, double skin)
+        : particles_(std::move(particles)), box_(box), law_(law), neighbors_(skin)
+    {
+    }
+
     void computeForces(bool observe)
     {
         if (neighbors_.needsRebuild(particles_, box_)) {
@@ -164,6 +243,7 @@ private:
     std::vector<neighbor::Pair> contactPairs_;
     std::optional<integrate::Langevin> bath_;
     std::optional<random::RandomStream> noise_;
+    std::uint64_t bathSeed_ = 0;
     double dt_ = 0.0;
     double shearRate_ = 0.0;
     double drag_ = 0.0;

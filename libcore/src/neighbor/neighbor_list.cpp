@@ -36,6 +36,24 @@ void NeighborList::build(const ParticleSystem& particles, const Box& box)
         buildAllPairs(particles, box);
     else
         buildFromCells(particles, box, cells);
+    computeConstants(particles);
+    referencePosition_ = particles.position;
+    referenceStrain_ = box.strain();
+    ++builds_;
+}
+
+void NeighborList::restore(const State& state, const ParticleSystem& particles)
+{
+    pairs_ = state.pairs;
+    referencePosition_ = state.referencePosition;
+    referenceStrain_ = state.referenceStrain;
+    maxRadius_ = state.maxRadius;
+    builds_ = state.builds;
+    computeConstants(particles);
+}
+
+void NeighborList::computeConstants(const ParticleSystem& particles)
+{
     constants_.resize(pairs_.size());
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
         const Index i = pairs_[k].i;
@@ -46,9 +64,6 @@ void NeighborList::build(const ParticleSystem& particles, const Box& box)
                          particles.mass[i] * particles.mass[j] / massSum,
                          massSum / (particles.mass[i] * particles.mass[j])};
     }
-    referencePosition_ = particles.position;
-    referenceStrain_ = box.strain();
-    ++builds_;
 }
 
 void NeighborList::buildAllPairs(const ParticleSystem& particles, const Box& box)

@@ -12,6 +12,7 @@ namespace core::contact {
 /// The contact store of a law without history: an empty type, nothing stored, nothing copied.
 struct NoHistoryStore {
     void remap(const std::vector<neighbor::Pair>&, const std::vector<neighbor::Pair>&) {}
+    std::size_t size() const { return 0; }
 };
 
 /// History per unordered pair (i < j); the stored orientation is always "i relative to j".
@@ -26,6 +27,9 @@ public:
     History& operator[](std::size_t slot) { return slots_[slot]; }
     const History& operator[](std::size_t slot) const { return slots_[slot]; }
     std::size_t size() const { return slots_.size(); }
+    /// All slots, aligned with the neighbour list's pairs (for checkpoints).
+    const std::vector<History>& slots() const { return slots_; }
+    void restore(std::vector<History> slots) { slots_ = std::move(slots); }
 
     /// Carries the history of every pair from `oldPairs`' slots to `newPairs`' slots; pairs not in
     /// the new list are dropped and new pairs start from a default (zero) history.

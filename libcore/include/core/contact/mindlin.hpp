@@ -24,6 +24,11 @@ struct Mindlin {
     };
     struct History {
         Vec3 displacement = Vec3::Zero(); ///< ξ [m], in the tangent plane, i relative to j
+
+        /// Flat form for checkpoints: kValues doubles.
+        static constexpr std::size_t kValues = 3;
+        void save(double* out) const { for (int a = 0; a < 3; ++a) out[a] = displacement[a]; }
+        void load(const double* in) { for (int a = 0; a < 3; ++a) displacement[a] = in[a]; }
     };
     static constexpr bool hasHistory = true;
     static constexpr bool needsRotation = true;

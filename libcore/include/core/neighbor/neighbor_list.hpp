@@ -58,7 +58,21 @@ public:
     /// Number of builds so far.
     Index builds() const { return builds_; }
 
+    /// Everything a restart needs to continue bit-identically: the pair order decides the order
+    /// of the force sums, and the reference state decides when the next rebuild happens.
+    struct State {
+        std::vector<Pair> pairs;
+        Eigen::Matrix3Xd referencePosition;
+        double referenceStrain = 0.0;
+        double maxRadius = 0.0;
+        Index builds = 0;
+    };
+    State state() const { return {pairs_, referencePosition_, referenceStrain_, maxRadius_, builds_}; }
+    /// Restores a state() of the same particles (the pair constants are recomputed).
+    void restore(const State& state, const ParticleSystem& particles);
+
 private:
+    void computeConstants(const ParticleSystem& particles);
     void buildAllPairs(const ParticleSystem& particles, const Box& box);
     void buildFromCells(const ParticleSystem& particles, const Box& box, const Vec3i& cells);
 
