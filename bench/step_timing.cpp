@@ -31,6 +31,9 @@ int run(const std::string& file, const Law& law, const core::contact::Material& 
     Simulation<Law> sim(data.particles, data.box, law, 0.1 * units.length, 1e-3 * units.time);
     sim.setShearRate(rate);
     sim.setDrag(drag * units.mass / units.time);
+#ifdef _OPENMP
+    sim.setThreads(omp_get_max_threads());
+#endif
     const auto start = std::chrono::steady_clock::now();
     sim.run(steps - 1);
     const auto& summary = sim.step(true);
@@ -59,7 +62,7 @@ int main(int argc, char** argv)
     const long steps = std::atol(argv[3]);
     const double drag = argc > 4 ? std::atof(argv[4]) : 0.0;
 #ifdef _OPENMP
-    if (argc > 5) omp_set_num_threads(std::atoi(argv[5]));
+    omp_set_num_threads(argc > 5 ? std::atoi(argv[5]) : 1);
 #endif
     // The anchor's material: k_n = 1e4 ↔ E* for ν = 0.2, γ_n = 500 ↔ ζ ≈ 0.21 at the mean overlap.
     core::contact::Material m;

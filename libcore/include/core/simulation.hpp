@@ -154,6 +154,9 @@ public:
         checkDrag();
     }
     double drag() const { return drag_; }
+    /// Threads of the pair loop (OpenMP); results are reproducible for a fixed count.
+    void setThreads(int threads) { threads_ = std::max(1, threads); }
+    int threads() const { return threads_; }
     /// Sets (or, with nullopt, removes) the Langevin bath; its noise comes from its own stream.
     void setThermostat(std::optional<integrate::Langevin> bath, std::uint64_t seed)
     {
@@ -210,10 +213,10 @@ private:
         if (observe) {
             contactPairs_.clear();
             summary_ = contact::accumulateContactForces<true>(law_, particles_, box_, neighbors_, store_,
-                                                              shearRate_, dt_, &contactPairs_);
+                                                              shearRate_, dt_, &contactPairs_, threads_, &buffers_);
         } else {
             summary_ = contact::accumulateContactForces<false>(law_, particles_, box_, neighbors_,
-                                                               store_, shearRate_, dt_);
+                                                               store_, shearRate_, dt_, nullptr, threads_, &buffers_);
         }
         if (drag_ > 0.0) particles_.force.noalias() -= drag_ * particles_.velocity;
         monitor_.check(summary_, particles_, dt_, step_);
@@ -244,6 +247,8 @@ private:
     std::optional<integrate::Langevin> bath_;
     std::optional<random::RandomStream> noise_;
     std::uint64_t bathSeed_ = 0;
+    int threads_ = 1;
+    contact::ThreadBuffers buffers_;
     double dt_ = 0.0;
     double shearRate_ = 0.0;
     double drag_ = 0.0;

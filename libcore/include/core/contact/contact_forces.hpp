@@ -9,6 +9,11 @@
 #include "core/particle_system.hpp"
 
 #include <cmath>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace core::contact {
 
@@ -25,79 +30,151 @@ struct ContactSummary {
     Index worstJ = -1;
 };
 
-/// Adds the contact forces (and torques, when the law needs rotation) of every pair in `pairs` to
+/// Per-thread scratch of the parallel pair loop: force and torque buffers, partial summaries and
+/// contact lists, kept between steps so that the loop allocates nothing.
+struct ThreadBuffers {
+    std::vector<Eigen::Matrix3Xd> force;
+    std::vector<Eigen::Matrix3Xd> torque;
+    std::vector<std::vector<neighbor::Pair>> contacts;
+};
+
+/// Applies the law to one pair slot; adds to `force`/`torque` (a thread's buffer or the particles').
+template <bool kObserve, class Law>
+[[gnu::always_inline]] inline void contactOfSlot(const Law& law, const ParticleSystem& particles, const Box& box,
+                                                 const neighbor::NeighborList& neighbors,
+                                                 ContactStoreFor<Law>& store, double shearRate, double dt,
+                                                 std::size_t slot, Eigen::Matrix3Xd& force,
+                                                 Eigen::Matrix3Xd& torque, ContactSummary& summary,
+                                                 std::size_t& worstSlot,
+                                                 std::vector<neighbor::Pair>* contactPairs)
+{
+    const neighbor::Pair pair = neighbors.pairs()[slot];
+    const Index i = pair.i;
+    const Index j = pair.j;
+    const neighbor::PairConstants& pc = neighbors.constants()[slot];
+    const PairImage image = box.separation(particles.position.col(i), particles.position.col(j));
+    const double distanceSquared = image.dr.squaredNorm();
+    if (distanceSquared >= pc.contactDistance * pc.contactDistance) {
+        if constexpr (Law::hasHistory) store[slot] = typename Law::History{};
+        return;
+    }
+    const double distance = std::sqrt(distanceSquared);
+    const double overlap = pc.contactDistance - distance;
+
+    ContactGeometry g;
+    g.normal = image.dr * (1.0 / distance);
+    g.overlap = overlap;
+    g.effectiveRadius = pc.effectiveRadius;
+    g.effectiveMass = pc.effectiveMass;
+    g.armI = particles.radius[i] - 0.5 * overlap;
+    g.armJ = particles.radius[j] - 0.5 * overlap;
+    g.relativeVelocity =
+        box.relativeVelocity(particles.velocity.col(i), particles.velocity.col(j), image, shearRate);
+    if constexpr (Law::needsRotation) {
+        g.relativeVelocity += g.normal.cross(g.armI * particles.angularVelocity.col(i) +
+                                             g.armJ * particles.angularVelocity.col(j));
+    }
+
+    typename Law::History scratch{};
+    typename Law::History* history = &scratch;
+    if constexpr (Law::hasHistory) history = &store[slot];
+    const ContactForce cf = law.evaluate(g, *history, dt);
+
+    force.col(i) += cf.force;
+    force.col(j) -= cf.force;
+    if constexpr (Law::needsRotation) {
+        torque.col(i) += cf.torqueI;
+        torque.col(j) += cf.torqueJ;
+    } else {
+        (void)torque;
+    }
+
+    // Monitor extremes, kept without divisions: overlap relative to the contact distance and
+    // k_n/m*, both from the per-pair constants.
+    const double relativeOverlap = overlap * pc.inverseContactDistance;
+    if (relativeOverlap > summary.maxRelativeOverlap) {
+        summary.maxRelativeOverlap = relativeOverlap;
+        worstSlot = slot;
+    }
+    summary.maxStiffnessPerMass = std::max(summary.maxStiffnessPerMass, cf.normalStiffness * pc.inverseEffectiveMass);
+    if constexpr (kObserve) {
+        summary.elasticEnergy += law.energy(g);
+        summary.virial.noalias() += image.dr * cf.force.transpose();
+        ++summary.contacts;
+        if (contactPairs) contactPairs->push_back(pair);
+    } else {
+        (void)contactPairs;
+    }
+}
+
+/// Adds the contact forces (and torques, when the law needs rotation) of every pair in the list to
 /// particles.force / particles.torque, using the peculiar velocities stored in `particles` (the
 /// half-step velocities in velocity Verlet). Newton III holds pair by pair.
-/// @param contactPairs when observing and not null, receives every pair in contact
+///
+/// With `threads` > 1 (OpenMP), the pairs are split into fixed contiguous ranges, each thread adds
+/// into its own buffer, and the buffers are summed in thread order: the result depends on the
+/// thread count but is reproducible for a given count (restarts stay bit-identical).
+/// @param contactPairs when observing and not null, receives every pair in contact, in list order
 template <bool kObserve, class Law>
 ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles, const Box& box,
                                        const neighbor::NeighborList& neighbors,
                                        ContactStoreFor<Law>& store, double shearRate, double dt,
-                                       std::vector<neighbor::Pair>* contactPairs = nullptr)
+                                       std::vector<neighbor::Pair>* contactPairs = nullptr,
+                                       int threads = 1, ThreadBuffers* buffers = nullptr)
 {
+    const std::size_t slots = neighbors.pairs().size();
     ContactSummary summary;
-    const auto& pairs = neighbors.pairs();
-    const auto& constants = neighbors.constants();
-    const double* radius = particles.radius.data();
-    std::size_t worstSlot = pairs.size();
-    for (std::size_t slot = 0; slot < pairs.size(); ++slot) {
-        const Index i = pairs[slot].i;
-        const Index j = pairs[slot].j;
-        const neighbor::PairConstants& pc = constants[slot];
-        const PairImage image = box.separation(particles.position.col(i), particles.position.col(j));
-        const double distanceSquared = image.dr.squaredNorm();
-        if (distanceSquared >= pc.contactDistance * pc.contactDistance) {
-            if constexpr (Law::hasHistory) store[slot] = typename Law::History{};
-            continue;
+    std::size_t worstSlot = slots;
+    if (threads <= 1 || buffers == nullptr) {
+        for (std::size_t slot = 0; slot < slots; ++slot)
+            contactOfSlot<kObserve>(law, particles, box, neighbors, store, shearRate, dt, slot, particles.force,
+                                    particles.torque, summary, worstSlot, contactPairs);
+    } else {
+        const auto n = particles.size();
+        buffers->force.resize(static_cast<std::size_t>(threads));
+        buffers->torque.resize(static_cast<std::size_t>(threads));
+        buffers->contacts.resize(static_cast<std::size_t>(threads));
+        std::vector<ContactSummary> partial(static_cast<std::size_t>(threads));
+        std::vector<std::size_t> worst(static_cast<std::size_t>(threads), slots);
+#pragma omp parallel num_threads(threads)
+        {
+#ifdef _OPENMP
+            const int t = omp_get_thread_num();
+#else
+            const int t = 0;
+#endif
+            const auto k = static_cast<std::size_t>(t);
+            Eigen::Matrix3Xd& force = buffers->force[k];
+            Eigen::Matrix3Xd& torque = buffers->torque[k];
+            force.setZero(3, n);
+            if constexpr (Law::needsRotation) torque.setZero(3, n);
+            auto* contacts = contactPairs ? &buffers->contacts[k] : nullptr;
+            if (contacts) contacts->clear();
+            const std::size_t begin = slots * k / static_cast<std::size_t>(threads);
+            const std::size_t end = slots * (k + 1) / static_cast<std::size_t>(threads);
+            for (std::size_t slot = begin; slot < end; ++slot)
+                contactOfSlot<kObserve>(law, particles, box, neighbors, store, shearRate, dt, slot, force, torque,
+                                        partial[k], worst[k], contacts);
         }
-        const double distance = std::sqrt(distanceSquared);
-        const double overlap = pc.contactDistance - distance;
-
-        ContactGeometry g;
-        g.normal = image.dr * (1.0 / distance);
-        g.overlap = overlap;
-        g.effectiveRadius = pc.effectiveRadius;
-        g.effectiveMass = pc.effectiveMass;
-        g.armI = radius[i] - 0.5 * overlap;
-        g.armJ = radius[j] - 0.5 * overlap;
-        g.relativeVelocity = box.relativeVelocity(particles.velocity.col(i), particles.velocity.col(j),
-                                                  image, shearRate);
-        if constexpr (Law::needsRotation) {
-            g.relativeVelocity += g.normal.cross(g.armI * particles.angularVelocity.col(i) +
-                                                 g.armJ * particles.angularVelocity.col(j));
-        }
-
-        typename Law::History scratch{};
-        typename Law::History* history = &scratch;
-        if constexpr (Law::hasHistory) history = &store[slot];
-        const ContactForce cf = law.evaluate(g, *history, dt);
-
-        particles.force.col(i) += cf.force;
-        particles.force.col(j) -= cf.force;
-        if constexpr (Law::needsRotation) {
-            particles.torque.col(i) += cf.torqueI;
-            particles.torque.col(j) += cf.torqueJ;
-        }
-
-        // Monitor extremes, kept without divisions: overlap relative to the contact distance and
-        // k_n/m*, both from the per-pair constants.
-        const double relativeOverlap = overlap * pc.inverseContactDistance;
-        if (relativeOverlap > summary.maxRelativeOverlap) {
-            summary.maxRelativeOverlap = relativeOverlap;
-            worstSlot = slot;
-        }
-        summary.maxStiffnessPerMass =
-            std::max(summary.maxStiffnessPerMass, cf.normalStiffness * pc.inverseEffectiveMass);
-        if constexpr (kObserve) {
-            summary.elasticEnergy += law.energy(g);
-            summary.virial.noalias() += image.dr * cf.force.transpose();
-            ++summary.contacts;
-            if (contactPairs) contactPairs->push_back(pairs[slot]);
+        for (std::size_t k = 0; k < static_cast<std::size_t>(threads); ++k) {
+            particles.force += buffers->force[k];
+            if constexpr (Law::needsRotation) particles.torque += buffers->torque[k];
+            const ContactSummary& p = partial[k];
+            if (p.maxRelativeOverlap > summary.maxRelativeOverlap) {
+                summary.maxRelativeOverlap = p.maxRelativeOverlap;
+                worstSlot = worst[k];
+            }
+            summary.maxStiffnessPerMass = std::max(summary.maxStiffnessPerMass, p.maxStiffnessPerMass);
+            summary.elasticEnergy += p.elasticEnergy;
+            summary.virial += p.virial;
+            summary.contacts += p.contacts;
+            if (contactPairs)
+                contactPairs->insert(contactPairs->end(), buffers->contacts[k].begin(), buffers->contacts[k].end());
         }
     }
-    if (worstSlot < pairs.size()) {
-        summary.worstI = pairs[worstSlot].i;
-        summary.worstJ = pairs[worstSlot].j;
+    if (worstSlot < slots) {
+        summary.worstI = neighbors.pairs()[worstSlot].i;
+        summary.worstJ = neighbors.pairs()[worstSlot].j;
     }
     return summary;
 }
