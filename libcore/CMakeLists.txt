@@ -14,6 +14,7 @@ add_library(core STATIC
   src/io/h5_file.cpp
   src/io/h5md_writer.cpp
   src/io/extxyz.cpp
+  src/io/checkpoint.cpp
   src/prepare/packing.cpp
 )
 add_library(grantherm::core ALIAS core)

@@ -35,6 +35,13 @@ public:
     void addStrain(double strainIncrement);
     /// Sets the cumulative strain (and hence the offset) directly, e.g. when reading a file.
     void setStrain(double strain);
+    /// Restores a saved strain and offset exactly (checkpoints: the offset was folded step by
+    /// step and differs from fmod(strain·L_y, L_x) in its last bits).
+    void restore(double strain, double offset)
+    {
+        strain_ = strain;
+        offset_ = offset;
+    }
 
     /// Rescales all edges by `factor` (isotropic compression/expansion). The offset scales with
     /// L_x and L_y consistently.
