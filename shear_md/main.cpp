@@ -26,7 +26,10 @@ int main(int argc, char** argv)
         std::cerr << "shear_md: error: " << e.what() << "\n";
         return 2;
     } catch (const core::NumericalError& e) {
-        std::cerr << "shear_md: numerical failure: " << e.what() << "\n";
+        std::cerr << "shear_md: numerical failure, run stopped: " << e.what() << "\n";
         return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "shear_md: internal error: " << e.what() << "\n";
+        return 1;
     }
 }

@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: MIT
-/// runShear<Law>: prepare a packing, shear it, and summarise what was measured.
+/// runShear<Law>: the stages of shear_md — prepare a packing, shear it — with HDF5 output and
+/// checkpoints, for one compiled contact law.
 #pragma once
 
+#include "progress_line.hpp"
 #include "shear_md_config.hpp"
 
 #include "core/integrate/time_step.hpp"
+#include "core/io/checkpoint.hpp"
+#include "core/io/extxyz.hpp"
+#include "core/io/h5_file.hpp"
+#include "core/io/h5md_writer.hpp"
+#include "core/io/lammps_data.hpp"
 #include "core/observe/block_average.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/prepare/packing.hpp"
@@ -12,131 +19,353 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <unistd.h>
+#include <map>
+#include <optional>
 
 namespace shear_md {
 
-/// Prints a one-line progress report with an ETA on stderr when it is a terminal.
-class ProgressLine {
-public:
-    ProgressLine() : terminal_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
-    void operator()(const char* stage, double fraction) const
-    {
-        if (!terminal_) return;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        const double eta = fraction > 1e-6 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-        std::cerr << "\r" << std::setw(9) << stage << " " << std::fixed << std::setprecision(1)
-                  << 100.0 * fraction << "%  elapsed " << elapsed << " s  ETA " << eta << " s   " << std::flush;
-    }
-    void done() const
-    {
-        if (terminal_) std::cerr << "\r" << std::string(70, ' ') << "\r" << std::flush;
-    }
+/// Version of the layout of shear_md's output file (/results, /packing, /prepared, observables).
+inline constexpr int kSchemaVersion = 1;
 
-private:
-    bool terminal_;
-    std::chrono::steady_clock::time_point start_;
+/// The observables recorded during the shear, each a series under /observables and a block
+/// average for the summary and /results.
+struct ShearObservables {
+    static constexpr int kCount = 8;
+    static constexpr const char* kNames[kCount] = {"pressure", "shear_stress", "elastic_energy", "coordination",
+                                                   "kinetic_temperature", "kinetic_temperature_large",
+                                                   "kinetic_temperature_small", "kinetic_energy"};
+    static constexpr const char* kUnits[kCount] = {"Pa", "Pa", "J", "1", "J", "J", "J", "J"};
+    static constexpr const char* kDescriptions[kCount] = {
+        "contact pressure tr(P_contact)/3", "contact shear stress -P_xy (the paper's sigma_xy)",
+        "Hertz elastic energy sum (8/15) E* sqrt(R*) delta^(5/2)", "coordination number, rattlers excluded",
+        "T_K = (1/N) sum m c_z^2, all particles", "T_K of the large particles", "T_K of the small particles",
+        "peculiar translational kinetic energy"};
 };
 
 inline void printState(const char* label, const core::prepare::PackingState& s, double modulus)
 {
     std::cout << label << ": phi = " << std::setprecision(5) << s.phi << "  P = " << std::setprecision(4)
-              << s.pressure << " Pa (P/E* = " << s.pressure / modulus << ")  Z = " << std::setprecision(4)
-              << s.coordination << " (" << s.rattlers << " rattlers)  E_el = " << s.elasticEnergy
-              << " J  max overlap = " << s.maxRelativeOverlap << " (R_i+R_j)"
-              << (s.converged ? "" : "  [relaxation not converged]") << "\n";
+              << s.pressure << " Pa (P/E* = " << s.pressure / modulus << ")  Z = " << s.coordination << " ("
+              << s.rattlers << " rattlers)  E_el = " << s.elasticEnergy << " J  max overlap = "
+              << s.maxRelativeOverlap << " (R_i+R_j)" << (s.converged ? "" : "  [relaxation not converged]")
+              << "\n";
 }
+
+/// Writes a scalar result with its unit and standard error (results contract of the README).
+inline void writeResult(core::io::H5File& file, const std::string& name, double value, double error,
+                        const std::string& unit, const std::string& description)
+{
+    file.writeDataset("/results/" + name, std::span<const double>(&value, 1), {}, unit, description);
+    file.writeDataset("/results/" + name + "_err", std::span<const double>(&error, 1), {}, unit,
+                      "standard error of " + name + " from block averages");
+}
+
+template <class Law>
+class ShearRun {
+public:
+    ShearRun(const ShearMdConfig& config, const Law& law)
+        : config_(config), law_(law), tau_(core::prepare::preparationTimeUnit(config.packing, config.material))
+    {
+    }
+
+    int run()
+    {
+        std::map<std::string, double> counters;
+        std::optional<core::SimulationState> resumed;
+        if (config_.resume) {
+            resumed = core::io::readCheckpointFile(checkpointPath(), counters);
+            file_.emplace(core::io::H5File::openForAppend(config_.out + ".tmp"));
+        } else {
+            file_.emplace(core::io::H5File::create(config_.out));
+        }
+        writer_.emplace(*file_, resumed ? resumed->particles : startParticles(), metadata());
+        if (resumed) writer_->discardFramesAfter(resumed->step);
+
+        std::optional<core::Simulation<Law>> sim;
+        if (resumed) {
+            sim.emplace(core::Simulation<Law>::fromState(*resumed, law_));
+            std::cout << "resumed from " << checkpointPath() << " at step " << resumed->step << "\n";
+        } else {
+            sim.emplace(initialSimulation());
+        }
+        sim->setThreads(config_.threads);
+
+        if (config_.shearStage()) shear(*sim, resumed ? &counters : nullptr);
+        if (!config_.xyz.empty())
+            core::io::writeExtendedXyz(config_.xyz, sim->particles(), sim->box(), sim->shearRate(), sim->stepCount(),
+                                       sim->time(), false);
+        file_->setAttribute("/", "complete", static_cast<std::int64_t>(1));
+        writer_->flush();
+        file_->commit();
+        if (config_.resume) std::filesystem::rename(config_.out + ".tmp", config_.out);
+        std::filesystem::remove(checkpointPath());
+        std::cout << "output: " << config_.out << "  (" << std::setprecision(3) << progress_.elapsed() << " s)\n";
+        return 0;
+    }
+
+private:
+    std::string checkpointPath() const { return config_.out + ".checkpoint.h5"; }
+
+    core::io::RunMetadata metadata() const
+    {
+        core::io::RunMetadata m;
+        m.program = "shear_md";
+        m.seed = config_.packing.seed;
+        m.schemaVersion = kSchemaVersion;
+        m.configuration = resolvedKeys(config_);
+        m.units = keyUnits();
+        return m;
+    }
+
+    /// The particles the run starts with (to lay out the output file).
+    const core::ParticleSystem& startParticles()
+    {
+        if (!start_) {
+            start_.emplace(loadOrInsert());
+            if constexpr (Law::needsRotation) {
+                if (!start_->particles.hasRotation()) start_->particles.enableRotation();
+            }
+        }
+        return start_->particles;
+    }
+
+    /// The starting state: a packing file given by packing.from, or a fresh random insertion.
+    core::SimulationState loadOrInsert()
+    {
+        using namespace core;
+        SimulationState s;
+        if (config_.from.empty()) {
+            prepare::Insertion in = prepare::insertRandomly(config_.packing, config_.material.density);
+            s.particles = std::move(in.particles);
+            s.box = in.box;
+            return s;
+        }
+        if (config_.from.ends_with(".h5")) {
+            const io::H5File in = io::H5File::openReadOnly(config_.from);
+            if (!in.hasObject("/prepared"))
+                throw InputError("packing.from = '" + config_.from + "' holds no prepared packing (/prepared); "
+                                 "make one with run.stages = prepare");
+            s = io::readState(in, "/prepared");
+            preparedPressure_ = in.readDoubles("/packing/pressure").values.at(0);
+            return s;
+        }
+        const double length = config_.fromLengthUnit > 0.0 ? config_.fromLengthUnit : 2.0 * config_.packing.largeRadius;
+        const auto units = io::hertzReducedUnits(length, config_.material.density, config_.material.effectiveModulus());
+        io::LammpsData data = io::readLammpsData(config_.from, units, 0.0);
+        if (data.particles.size() != config_.packing.count)
+            throw InputError("packing.from = '" + config_.from + "' holds " + std::to_string(data.particles.size()) +
+                             " particles but particles.count = " + std::to_string(config_.packing.count));
+        s.particles = std::move(data.particles);
+        s.particles.velocity.setZero();
+        s.box = data.box;
+        return s;
+    }
+
+    /// Builds the simulation, running the prepare stage when asked.
+    core::Simulation<Law> initialSimulation()
+    {
+        using namespace core;
+        SimulationState s = start_ ? *start_ : loadOrInsert();
+        const double dt0 = integrate::chooseTimeStep(config_.material, s.particles, 0.0);
+        Simulation<Law> sim(s.particles, s.box, law_, config_.skin, dt0);
+        sim.setThreads(config_.threads);
+        if (!config_.prepareStage()) return sim;
+
+        sim.setDrag(sim.particles().mass.maxCoeff() / (config_.protocol.dampingTime * tau_));
+        const auto report = [&](const char* stage, double f) { progress_(stage, f); };
+        const double phiNow = observe::volumeFraction(sim.particles(), sim.box());
+        const double compressTo = std::max(config_.phi, config_.expandFrom);
+        prepare::PackingState state;
+        if (phiNow < compressTo * (1.0 - 1e-9))
+            state = prepare::compress(sim, config_.material, tau_, compressTo, config_.protocol, report);
+        else
+            state = prepare::relax(sim, config_.material, tau_, config_.protocol, report);
+        if (config_.phi < compressTo) {
+            progress_.done();
+            printState("jammed at", state, config_.material.effectiveModulus());
+            state = prepare::expand(sim, config_.material, tau_, config_.phi, config_.protocol, report);
+        }
+        progress_.done();
+        printState("prepared", state, config_.material.effectiveModulus());
+        writePacking(sim, state);
+        return sim;
+    }
+
+    void writePacking(core::Simulation<Law>& sim, const core::prepare::PackingState& s)
+    {
+        const auto put = [&](const char* name, double v, const char* unit, const char* what) {
+            file_->writeDataset(std::string("/packing/") + name, std::span<const double>(&v, 1), {}, unit, what);
+        };
+        put("phi", s.phi, "1", "volume fraction of the prepared packing");
+        put("pressure", s.pressure, "Pa", "contact pressure");
+        put("coordination", s.coordination, "1", "Z with rattlers excluded");
+        put("rattlers", static_cast<double>(s.rattlers), "1", "particles with too few contacts");
+        put("elastic_energy", s.elasticEnergy, "J", "Hertz elastic energy");
+        put("max_relative_overlap", s.maxRelativeOverlap, "1", "largest overlap / (R_i + R_j)");
+        put("converged", s.converged ? 1.0 : 0.0, "1", "1 if the relaxation reached a stationary state");
+        preparedPressure_ = s.pressure;
+        sim.particles().velocity.setZero();
+        if (sim.particles().hasRotation()) sim.particles().angularVelocity.setZero();
+        core::io::writeState(*file_, "/prepared", sim.state());
+        writer_->writeSnapshot(sim.stepCount(), sim.time(), sim.particles(), sim.box(), 0.0);
+        writer_->flush();
+    }
+
+    /// The shear stage, from the prepared state or from a checkpoint (`counters` not null).
+    void shear(core::Simulation<Law>& sim, const std::map<std::string, double>* counters)
+    {
+        using namespace core;
+        const double diameter = 2.0 * config_.packing.largeRadius;
+        double rate = 0.0;
+        Index steps = 0;
+        Index every = 0;
+        Index first = 1;
+        if (counters) {
+            rate = counters->at("shear_rate");
+            steps = static_cast<Index>(counters->at("steps"));
+            every = static_cast<Index>(counters->at("every"));
+            first = static_cast<Index>(counters->at("step_in_stage")) + 1;
+        } else {
+            if (!preparedPressure_) preparedPressure_ = observe::pressureTensor(sim.particles(), sim.box(), sim.observeNow().virial).contactPressure();
+            rate = config_.shearRate;
+            if (rate == 0.0) {
+                if (!(*preparedPressure_ > 0.0))
+                    throw InputError("the packing has no pressure, so shear.inertial-number cannot set the rate; give shear.rate");
+                rate = config_.inertialNumber / (diameter * std::sqrt(config_.material.density / *preparedPressure_));
+            }
+            // Peculiar velocities at rest: the affine profile u = γ̇ y x̂ from the first step.
+            sim.particles().velocity.setZero();
+            if (sim.particles().hasRotation()) sim.particles().angularVelocity.setZero();
+            sim.setDrag(config_.drag);
+            sim.setShearRate(rate);
+            const double overlap = 1.5 * sim.observeNow().maxRelativeOverlap * 2.0 * sim.particles().radius.maxCoeff();
+            sim.setTimeStep(integrate::chooseTimeStep(config_.material, sim.particles(), overlap));
+            steps = static_cast<Index>(std::ceil(config_.strain / (rate * sim.timeStep())));
+            every = std::max<Index>(1, steps / config_.samples);
+        }
+        const Index blockSamples = std::max<Index>(1, config_.samples / 10);
+        std::vector<io::Series*> series;
+        for (int k = 0; k < ShearObservables::kCount; ++k)
+            series.push_back(&writer_->observable(ShearObservables::kNames[k], {}, ShearObservables::kUnits[k],
+                                                  ShearObservables::kDescriptions[k]));
+        io::Series& stress = writer_->observable("stress_tensor_contact", {3, 3}, "Pa", "contact pressure tensor P_ab");
+        std::vector<observe::BlockAverage> blocks(ShearObservables::kCount, observe::BlockAverage(blockSamples));
+        // On resume, the accumulators are rebuilt from the samples already in the file.
+        for (int k = 0; k < ShearObservables::kCount; ++k)
+            for (const double v : series[static_cast<std::size_t>(k)]->values()) blocks[static_cast<std::size_t>(k)].add(v);
+        const double snapshotEvery = config_.snapshotStrain > 0.0 ? config_.snapshotStrain : config_.strain;
+        double nextSnapshot = sim.box().strain() + snapshotEvery;
+        if (counters) nextSnapshot = counters->at("next_snapshot_strain");
+
+        auto lastCheckpoint = std::chrono::steady_clock::now();
+        const auto shearStart = lastCheckpoint;
+        const Index firstStep = first;
+        const int minContacts = prepare::minContactsOf<Law>();
+        for (Index s = first; s <= steps; ++s) {
+            const bool observe = s % every == 0;
+            const auto& summary = sim.step(observe);
+            if (sim.box().strain() >= nextSnapshot - 1e-12 * snapshotEvery || s == steps) {
+                writer_->writeSnapshot(sim.stepCount(), sim.time(), sim.particles(), sim.box(), rate);
+                nextSnapshot += snapshotEvery;
+            }
+            if (!observe) continue;
+            const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
+            const double values[ShearObservables::kCount] = {
+                p.contactPressure(),
+                p.contactShearStress(),
+                summary.elasticEnergy,
+                observe::coordination(sim.contactPairs(), sim.particles().size(), minContacts).meanContacts,
+                observe::kineticTemperature(sim.particles()),
+                observe::kineticTemperature(sim.particles(), kLarge),
+                observe::kineticTemperature(sim.particles(), kSmall),
+                observe::kineticEnergy(sim.particles())};
+            for (int k = 0; k < ShearObservables::kCount; ++k) {
+                series[static_cast<std::size_t>(k)]->append(sim.stepCount(), sim.time(), &values[k]);
+                blocks[static_cast<std::size_t>(k)].add(values[k]);
+            }
+            const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> tensor = p.contact;
+            stress.append(sim.stepCount(), sim.time(), tensor.data());
+            if ((s / every) % blockSamples == 0) writer_->flush();
+
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - lastCheckpoint).count() >= config_.checkpointInterval && s < steps) {
+                writer_->flush();
+                io::writeCheckpointFile(checkpointPath(), sim.state(),
+                                        {{"stage", 1.0}, {"step_in_stage", static_cast<double>(s)},
+                                         {"shear_rate", rate}, {"steps", static_cast<double>(steps)},
+                                         {"every", static_cast<double>(every)}, {"next_snapshot_strain", nextSnapshot}});
+                lastCheckpoint = std::chrono::steady_clock::now();
+            }
+            const double wall = std::chrono::duration<double>(now - shearStart).count();
+            std::ostringstream detail;
+            detail << "strain " << std::setprecision(3) << sim.box().strain() << ", "
+                   << std::setprecision(0) << std::fixed << static_cast<double>(s - firstStep + 1) / std::max(wall, 1e-9)
+                   << " steps/s";
+            progress_("shear", static_cast<double>(s) / static_cast<double>(steps), detail.str());
+        }
+        progress_.done();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - shearStart).count();
+        summarise(sim, blocks, rate, steps - firstStep + 1, wall);
+    }
+
+    void summarise(core::Simulation<Law>& sim, const std::vector<core::observe::BlockAverage>& blocks, double rate,
+                   core::Index stepsRun, double wall)
+    {
+        using namespace core;
+        const double diameter = 2.0 * config_.packing.largeRadius;
+        const auto estimate = [&](int k) { return blocks[static_cast<std::size_t>(k)].estimate(); };
+        const auto pressure = estimate(0);
+        const double phi = observe::volumeFraction(sim.particles(), sim.box());
+        const double inertial = rate * diameter * std::sqrt(config_.material.density / pressure.mean);
+        const double contactTime = M_PI * sim.timeStep() * integrate::TimeStepRule::kCollectiveFactor /
+                                   integrate::TimeStepRule::kTargetOmegaDt;
+        std::cout << "sheared: rate = " << std::setprecision(4) << rate << " 1/s to strain " << sim.box().strain()
+                  << ", dt = " << sim.timeStep() << " s\n  phi       " << std::setprecision(5) << phi << "\n";
+        for (int k = 0; k < ShearObservables::kCount; ++k) {
+            const auto e = estimate(k);
+            std::cout << "  " << std::left << std::setw(26) << ShearObservables::kNames[k] << std::right
+                      << std::setprecision(5) << e.mean << " +- " << std::setprecision(2) << e.standardError << " "
+                      << ShearObservables::kUnits[k] << "\n";
+        }
+        std::cout << "  sigma_xy/P = " << std::setprecision(4) << estimate(1).mean / pressure.mean
+                  << "  P/E* = " << pressure.mean / config_.material.effectiveModulus()
+                  << "  inertial number I = " << inertial << "  rate x contact time = " << rate * contactTime << "\n";
+        if (stepsRun > 0)
+            std::cout << "timing: " << std::setprecision(3) << wall << " s, "
+                      << 1e9 * wall / (static_cast<double>(stepsRun) * static_cast<double>(sim.particles().size()))
+                      << " ns per particle-step\n";
+        writeResult(*file_, "pressure", pressure.mean, pressure.standardError, "Pa", "contact pressure");
+        writeResult(*file_, "sigma_xy", estimate(1).mean, estimate(1).standardError, "Pa", "contact shear stress");
+        writeResult(*file_, "energy", estimate(2).mean, estimate(2).standardError, "J", "elastic energy");
+        writeResult(*file_, "coordination", estimate(3).mean, estimate(3).standardError, "1", "Z, rattlers excluded");
+        writeResult(*file_, "all/T_K", estimate(4).mean, estimate(4).standardError, "J", "kinetic temperature");
+        writeResult(*file_, "large/T_K", estimate(5).mean, estimate(5).standardError, "J", "kinetic temperature");
+        writeResult(*file_, "small/T_K", estimate(6).mean, estimate(6).standardError, "J", "kinetic temperature");
+        writeResult(*file_, "phi", phi, 0.0, "1", "volume fraction");
+        writeResult(*file_, "shear_rate", rate, 0.0, "s-1", "shear rate");
+        writeResult(*file_, "inertial_number", inertial, inertial * 0.5 * pressure.standardError / pressure.mean, "1",
+                    "I = rate d_L sqrt(rho/P)");
+    }
+
+    const ShearMdConfig& config_;
+    Law law_;
+    double tau_;
+    ProgressLine progress_;
+    std::optional<core::io::H5File> file_;
+    std::optional<core::io::H5mdWriter> writer_;
+    std::optional<core::SimulationState> start_;
+    std::optional<double> preparedPressure_;
+};
 
 /// The whole run for one compiled contact law.
 template <class Law>
 int runShear(const ShearMdConfig& config, const Law& law)
 {
-    using namespace core;
-    const ProgressLine progress;
-    const auto wallStart = std::chrono::steady_clock::now();
-    const double tau = prepare::preparationTimeUnit(config.packing, config.material);
-
-    prepare::Insertion start = prepare::insertRandomly(config.packing, config.material.density);
-    const double dt0 = integrate::chooseTimeStep(config.material, start.particles, 0.0);
-    Simulation<Law> sim(std::move(start.particles), start.box, law, config.skin, dt0);
-    const double largeMass = sim.particles().mass.maxCoeff();
-    sim.setDrag(largeMass / (config.protocol.dampingTime * tau));
-
-    const double compressTo = std::max(config.phi, config.expandFrom);
-    prepare::PackingState state =
-        prepare::compress(sim, config.material, tau, compressTo, config.protocol, std::cref(progress));
-    if (config.phi < compressTo) {
-        printState("jammed at", state, config.material.effectiveModulus());
-        state = prepare::expand(sim, config.material, tau, config.phi, config.protocol, std::cref(progress));
-    }
-    progress.done();
-    printState("prepared", state, config.material.effectiveModulus());
-
-    // Shear: peculiar velocities at rest mean the affine profile u = γ̇ y x̂ from the start.
-    const double diameter = 2.0 * config.packing.largeRadius;
-    double rate = config.shearRate;
-    if (rate == 0.0) {
-        if (!(state.pressure > 0.0))
-            throw InputError("the prepared packing has no pressure, so shear.inertial-number cannot set the rate; give shear.rate");
-        rate = config.inertialNumber / (diameter * std::sqrt(config.material.density / state.pressure));
-    }
-    sim.particles().velocity.setZero();
-    if (sim.particles().hasRotation()) sim.particles().angularVelocity.setZero();
-    sim.setDrag(config.drag);
-    sim.setShearRate(rate);
-    const double overlapRef = 1.5 * state.maxRelativeOverlap * 2.0 * sim.particles().radius.maxCoeff();
-    sim.setTimeStep(integrate::chooseTimeStep(config.material, sim.particles(), overlapRef));
-    const auto steps = static_cast<Index>(std::ceil(config.strain / (rate * sim.timeStep())));
-    const Index every = std::max<Index>(1, steps / config.samples);
-
-    const Index blockSamples = std::max<Index>(1, config.samples / 10);
-    observe::BlockAverage pressure(blockSamples), shearStress(blockSamples), energy(blockSamples),
-        coordinationNumber(blockSamples), kineticT(blockSamples);
-    const auto shearStart = std::chrono::steady_clock::now();
-    for (Index s = 1; s <= steps; ++s) {
-        const bool observe = s % every == 0;
-        const auto& summary = sim.step(observe);
-        if (!observe) continue;
-        const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
-        pressure.add(p.contactPressure());
-        shearStress.add(p.contactShearStress());
-        energy.add(summary.elasticEnergy);
-        coordinationNumber.add(observe::coordination(sim.contactPairs(), sim.particles().size(),
-                                                     prepare::minContactsOf<Law>()).meanContacts);
-        kineticT.add(observe::kineticTemperature(sim.particles()));
-        progress("shear", static_cast<double>(s) / static_cast<double>(steps));
-    }
-    progress.done();
-    const double shearWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - shearStart).count();
-    const double totalWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-
-    const auto show = [](const char* name, const observe::BlockAverage& b, const char* unit) {
-        const auto e = b.estimate();
-        std::cout << "  " << std::left << std::setw(9) << name << std::right << std::setprecision(5) << e.mean
-                  << " +- " << std::setprecision(2) << e.standardError << " " << unit << "  (" << e.blocks
-                  << " blocks)\n";
-    };
-    const double meanP = pressure.estimate().mean;
-    const double contactTime = M_PI * sim.timeStep() * integrate::TimeStepRule::kCollectiveFactor /
-                               integrate::TimeStepRule::kTargetOmegaDt;
-    std::cout << "sheared: rate = " << std::setprecision(4) << rate << " 1/s to strain " << sim.box().strain()
-              << " in " << steps << " steps of dt = " << sim.timeStep() << " s\n"
-              << "  phi      " << std::setprecision(5) << observe::volumeFraction(sim.particles(), sim.box()) << "\n";
-    show("P", pressure, "Pa");
-    show("sigma_xy", shearStress, "Pa");
-    show("Z", coordinationNumber, "");
-    show("E_el", energy, "J");
-    show("T_K", kineticT, "J");
-    std::cout << "  sigma_xy/P = " << std::setprecision(4) << shearStress.estimate().mean / meanP
-              << ", P/E* = " << meanP / config.material.effectiveModulus()
-              << ", inertial number I = " << rate * diameter * std::sqrt(config.material.density / meanP)
-              << ", rate x contact time = " << rate * contactTime << "\n"
-              << "timing: shear " << std::setprecision(3) << shearWall << " s ("
-              << 1e9 * shearWall / (static_cast<double>(steps) * static_cast<double>(sim.particles().size()))
-              << " ns per particle-step), total " << totalWall << " s\n";
-    return 0;
+    ShearRun<Law> run(config, law);
+    return run.run();
 }
 
 } // namespace shear_md

@@ -1,84 +1,256 @@
 // SPDX-License-Identifier: MIT
-/// ShearMdConfig: option description, parsing and validation.
+/// ShearMdConfig: option description, scene-file parsing and validation.
 #include "shear_md_config.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <sstream>
 
 namespace po = boost::program_options;
 
 namespace shear_md {
 
-po::options_description describe(ShearMdConfig& c)
+namespace {
+
+/// One scene key: where it is bound, its unit and its allowed range, all in one table so that
+/// --help, validation messages and the output file's units cannot disagree.
+struct Key {
+    const char* name;
+    const char* unit;
+    const char* allowed;
+};
+
+const std::vector<Key>& keyTable()
 {
-    po::options_description d("shear_md options (SI units)");
-    d.add_options()
-        ("help,h", po::bool_switch(&c.help), "print this help")
-        ("particles.count", po::value(&c.packing.count)->default_value(c.packing.count), "N spheres, >= 2")
-        ("particles.large-radius", po::value(&c.packing.largeRadius)->default_value(c.packing.largeRadius), "R_L [m], > 0")
-        ("particles.size-ratio", po::value(&c.packing.sizeRatio)->default_value(c.packing.sizeRatio), "R_S/R_L, in (0, 1]")
-        ("particles.large-fraction", po::value(&c.packing.largeFraction)->default_value(c.packing.largeFraction), "fraction of large spheres, in [0, 1]")
-        ("material.shear-modulus", po::value(&c.material.shearModulus)->default_value(c.material.shearModulus), "G [Pa], > 0")
-        ("material.poisson-ratio", po::value(&c.material.poissonRatio)->default_value(c.material.poissonRatio), "nu, in (-1, 0.5)")
-        ("material.density", po::value(&c.material.density)->default_value(c.material.density), "rho [kg/m^3], > 0")
-        ("contact.friction", po::value(&c.material.friction)->default_value(c.material.friction), "Coulomb mu, >= 0; 0 selects the frictionless law")
-        ("contact.damping-ratio", po::value(&c.material.dampingRatio)->default_value(c.material.dampingRatio), "normal damping ratio zeta, in [0, 1)")
-        ("packing.phi", po::value(&c.phi)->default_value(c.phi), "target volume fraction, in (insertion-phi, 0.80]")
-        ("packing.expand-from", po::value(&c.expandFrom)->default_value(c.expandFrom), "states with phi below this are made by expanding a packing compressed to it")
-        ("packing.insertion-phi", po::value(&c.packing.insertionPhi)->default_value(c.packing.insertionPhi), "phi of the random insertion, in (0, 0.35]")
-        ("packing.seed", po::value(&c.packing.seed)->default_value(c.packing.seed), "seed of the random insertion")
-        ("prepare.compression-time", po::value(&c.protocol.compressionTime)->default_value(c.protocol.compressionTime), "compression duration [tau], > 0")
-        ("prepare.damping-time", po::value(&c.protocol.dampingTime)->default_value(c.protocol.dampingTime), "m_L/b of the preparation drag [tau], > 0")
-        ("prepare.max-relaxation-time", po::value(&c.protocol.maxRelaxationTime)->default_value(c.protocol.maxRelaxationTime), "longest relaxation [tau], > 0")
-        ("shear.inertial-number", po::value(&c.inertialNumber)->default_value(c.inertialNumber), "I = rate d_L sqrt(rho/P), > 0; used when shear.rate = 0")
-        ("shear.rate", po::value(&c.shearRate)->default_value(c.shearRate), "shear rate [1/s], >= 0; 0 = from the inertial number")
-        ("shear.strain", po::value(&c.strain)->default_value(c.strain), "strain to shear, >= 0")
-        ("shear.drag", po::value(&c.drag)->default_value(c.drag), "drag coefficient b [kg/s] of -b(v - rate y x), >= 0")
-        ("neighbor.skin", po::value(&c.skin)->default_value(c.skin), "Verlet skin [m], > 0")
-        ("output.samples", po::value(&c.samples)->default_value(c.samples), "observations during the shear, >= 10");
-    return d;
+    static const std::vector<Key> keys{
+        {"run.stages", "", "prepare, shear, or prepare,shear"},
+        {"run.threads", "", "1 to 256"},
+        {"run.checkpoint-interval", "s", "> 0 (wall-clock seconds)"},
+        {"particles.count", "", ">= 2"},
+        {"particles.large-radius", "m", "> 0"},
+        {"particles.size-ratio", "", "0 < R_S/R_L <= 1"},
+        {"particles.large-fraction", "", "0 <= fraction <= 1"},
+        {"material.shear-modulus", "Pa", "> 0"},
+        {"material.poisson-ratio", "", "-1 < nu < 0.5"},
+        {"material.density", "kg/m^3", "> 0"},
+        {"contact.friction", "", ">= 0 (0 selects the frictionless law, no tangential history)"},
+        {"contact.damping-ratio", "", "0 <= zeta < 1"},
+        {"packing.phi", "", "insertion-phi < phi <= 0.80"},
+        {"packing.expand-from", "", "0 < phi <= 0.80"},
+        {"packing.insertion-phi", "", "0 < phi <= 0.35"},
+        {"packing.seed", "", "any unsigned integer"},
+        {"packing.from", "", "an existing .h5 (from run.stages=prepare) or LAMMPS .data file"},
+        {"packing.from-length-unit", "m", ">= 0 (0: one LAMMPS length unit is d_L)"},
+        {"prepare.compression-time", "tau", "> 0"},
+        {"prepare.damping-time", "tau", "> 0"},
+        {"prepare.max-relaxation-time", "tau", ">= prepare.min-relaxation-time"},
+        {"prepare.min-relaxation-time", "tau", ">= 0"},
+        {"prepare.expansion-step", "", "0 < dphi <= 0.05"},
+        {"shear.inertial-number", "", "> 0; sets the rate when shear.rate = 0"},
+        {"shear.rate", "1/s", ">= 0 (0: from the inertial number)"},
+        {"shear.strain", "", ">= 0"},
+        {"shear.drag", "kg/s", ">= 0"},
+        {"neighbor.skin", "m", "> 0"},
+        {"output.samples", "", ">= 10"},
+        {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
+        {"output.xyz", "", "a writable path, or empty"},
+    };
+    return keys;
 }
 
-namespace {
-void require(bool ok, const char* key, double value, const char* allowed)
+const Key& keyOf(const std::string& name)
+{
+    for (const Key& k : keyTable())
+        if (name == k.name) return k;
+    throw std::logic_error("unknown key " + name);
+}
+
+std::string helpText(const char* name, const char* what)
+{
+    const Key& k = keyOf(name);
+    std::string text = what;
+    if (*k.unit) text += std::string(" [") + k.unit + "]";
+    text += std::string("; allowed: ") + k.allowed;
+    return text;
+}
+
+void require(bool ok, const char* key, double value)
 {
     if (ok) return;
     std::ostringstream msg;
-    msg << key << " = " << value << " is out of range; allowed: " << allowed;
+    msg << key << " = " << value << " is out of range; allowed: " << keyOf(key).allowed;
     throw core::InputError(msg.str());
 }
+
 } // namespace
 
-void validate(const ShearMdConfig& c)
+po::options_description describe(ShearMdConfig& c)
 {
-    core::prepare::validate(c.packing);
-    core::contact::validate(c.material);
-    require(c.phi > c.packing.insertionPhi && c.phi <= 0.80, "packing.phi", c.phi, "insertion-phi < phi <= 0.80");
-    require(c.expandFrom > 0.0 && c.expandFrom <= 0.80, "packing.expand-from", c.expandFrom, "0 < phi <= 0.80");
-    require(c.protocol.compressionTime > 0.0, "prepare.compression-time", c.protocol.compressionTime, "> 0");
-    require(c.protocol.dampingTime > 0.0, "prepare.damping-time", c.protocol.dampingTime, "> 0");
-    require(c.protocol.maxRelaxationTime > 0.0, "prepare.max-relaxation-time", c.protocol.maxRelaxationTime, "> 0");
-    require(c.inertialNumber > 0.0 && std::isfinite(c.inertialNumber), "shear.inertial-number", c.inertialNumber, "a finite I > 0");
-    require(c.shearRate >= 0.0 && std::isfinite(c.shearRate), "shear.rate", c.shearRate, "a finite rate >= 0");
-    require(c.strain >= 0.0 && std::isfinite(c.strain), "shear.strain", c.strain, "a finite strain >= 0");
-    require(c.drag >= 0.0 && std::isfinite(c.drag), "shear.drag", c.drag, "a finite b >= 0");
-    require(c.skin > 0.0 && std::isfinite(c.skin), "neighbor.skin", c.skin, "a finite skin > 0");
-    require(c.samples >= 10, "output.samples", c.samples, ">= 10");
+    po::options_description d("shear_md options: every key is also a scene-file key ([section] key = value);\nthe command line wins over the scene");
+    const auto key = [&](const char* name, auto* target, const char* what) {
+        d.add_options()(name, po::value(target)->default_value(*target), helpText(name, what).c_str());
+    };
+    key("run.stages", &c.stages, "stages to run");
+    key("run.threads", &c.threads, "OpenMP threads of the pair loop");
+    key("run.checkpoint-interval", &c.checkpointInterval, "wall time between checkpoints");
+    key("particles.count", &c.packing.count, "number of spheres N");
+    key("particles.large-radius", &c.packing.largeRadius, "radius R_L of the large spheres");
+    key("particles.size-ratio", &c.packing.sizeRatio, "R_S/R_L");
+    key("particles.large-fraction", &c.packing.largeFraction, "fraction of large spheres");
+    key("material.shear-modulus", &c.material.shearModulus, "shear modulus G");
+    key("material.poisson-ratio", &c.material.poissonRatio, "Poisson ratio nu");
+    key("material.density", &c.material.density, "grain density rho");
+    key("contact.friction", &c.material.friction, "Coulomb friction coefficient mu");
+    key("contact.damping-ratio", &c.material.dampingRatio, "normal damping ratio zeta");
+    key("packing.phi", &c.phi, "target volume fraction");
+    key("packing.expand-from", &c.expandFrom, "states below this phi are made by expanding a packing compressed to it");
+    key("packing.insertion-phi", &c.packing.insertionPhi, "volume fraction of the random insertion");
+    key("packing.seed", &c.packing.seed, "seed of the random insertion");
+    key("packing.from", &c.from, "start from this prepared packing instead of preparing one");
+    key("packing.from-length-unit", &c.fromLengthUnit, "SI length of one LAMMPS length unit");
+    key("prepare.compression-time", &c.protocol.compressionTime, "duration of the isotropic compression");
+    key("prepare.damping-time", &c.protocol.dampingTime, "m_L/b of the preparation drag");
+    key("prepare.max-relaxation-time", &c.protocol.maxRelaxationTime, "longest relaxation");
+    key("prepare.min-relaxation-time", &c.protocol.minRelaxationTime, "shortest relaxation");
+    key("prepare.expansion-step", &c.protocol.expansionStep, "phi decrement per expansion step");
+    key("shear.inertial-number", &c.inertialNumber, "inertial number I = rate d_L sqrt(rho/P)");
+    key("shear.rate", &c.shearRate, "shear rate");
+    key("shear.strain", &c.strain, "strain to shear");
+    key("shear.drag", &c.drag, "drag coefficient b of the force -b(v - rate y x)");
+    key("neighbor.skin", &c.skin, "Verlet-list skin");
+    key("output.samples", &c.samples, "observations during the shear");
+    key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
+    key("output.xyz", &c.xyz, "extended-XYZ file of the final state");
+    return d;
 }
 
 ShearMdConfig parse(int argc, const char* const argv[])
 {
     ShearMdConfig config;
-    const po::options_description description = describe(config);
+    po::options_description scene = describe(config);
+    po::options_description cli("command line only");
+    cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
+        "scene", po::value(&config.scene), "scene file (INI) with any of the keys above")(
+        "out", po::value(&config.out), "HDF5 output file")(
+        "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
+    po::options_description all;
+    all.add(cli).add(scene);
     po::variables_map vm;
     try {
-        po::store(po::parse_command_line(argc, argv, description), vm);
+        // The command line is stored first: Program_options keeps the first value stored, so it
+        // wins over the scene file.
+        po::store(po::parse_command_line(argc, argv, all), vm);
+        if (vm.count("scene")) {
+            const std::string path = vm["scene"].as<std::string>();
+            std::ifstream in(path);
+            if (!in) throw core::InputError("scene file '" + path + "' cannot be read (missing or unreadable)");
+            po::store(po::parse_config_file(in, scene, false), vm);
+        }
         po::notify(vm);
     } catch (const po::error& e) {
-        throw core::InputError(std::string(e.what()) + " (see --help for the keys)");
+        throw core::InputError(std::string(e.what()) + " (shear_md --help lists every key)");
     }
     if (!config.help) validate(config);
     return config;
+}
+
+void validate(const ShearMdConfig& c)
+{
+    if (!c.prepareStage() && !c.shearStage())
+        throw core::InputError("run.stages = '" + c.stages + "'; allowed: " + keyOf("run.stages").allowed);
+    {
+        std::string rest = c.stages;
+        for (const char* word : {"prepare", "shear", ","}) {
+            for (auto pos = rest.find(word); pos != std::string::npos; pos = rest.find(word)) rest.erase(pos, std::strlen(word));
+        }
+        if (!rest.empty())
+            throw core::InputError("run.stages = '" + c.stages + "'; allowed: " + keyOf("run.stages").allowed);
+    }
+    require(c.threads >= 1 && c.threads <= 256, "run.threads", c.threads);
+    require(c.checkpointInterval > 0.0 && std::isfinite(c.checkpointInterval), "run.checkpoint-interval", c.checkpointInterval);
+    core::prepare::validate(c.packing);
+    core::contact::validate(c.material);
+    require(c.phi > c.packing.insertionPhi && c.phi <= 0.80, "packing.phi", c.phi);
+    require(c.expandFrom > 0.0 && c.expandFrom <= 0.80, "packing.expand-from", c.expandFrom);
+    require(c.fromLengthUnit >= 0.0 && std::isfinite(c.fromLengthUnit), "packing.from-length-unit", c.fromLengthUnit);
+    if (!c.from.empty() && !std::filesystem::is_regular_file(c.from))
+        throw core::InputError("packing.from = '" + c.from + "' does not exist; allowed: " + keyOf("packing.from").allowed);
+    if (c.from.empty() && !c.prepareStage())
+        throw core::InputError("run.stages = '" + c.stages + "' without a prepare stage needs packing.from (a prepared packing)");
+    require(c.protocol.compressionTime > 0.0 && std::isfinite(c.protocol.compressionTime), "prepare.compression-time", c.protocol.compressionTime);
+    require(c.protocol.dampingTime > 0.0 && std::isfinite(c.protocol.dampingTime), "prepare.damping-time", c.protocol.dampingTime);
+    require(c.protocol.minRelaxationTime >= 0.0 && std::isfinite(c.protocol.minRelaxationTime), "prepare.min-relaxation-time", c.protocol.minRelaxationTime);
+    require(c.protocol.maxRelaxationTime >= c.protocol.minRelaxationTime && std::isfinite(c.protocol.maxRelaxationTime), "prepare.max-relaxation-time", c.protocol.maxRelaxationTime);
+    require(c.protocol.expansionStep > 0.0 && c.protocol.expansionStep <= 0.05, "prepare.expansion-step", c.protocol.expansionStep);
+    require(c.inertialNumber > 0.0 && std::isfinite(c.inertialNumber), "shear.inertial-number", c.inertialNumber);
+    require(c.shearRate >= 0.0 && std::isfinite(c.shearRate), "shear.rate", c.shearRate);
+    require(c.strain >= 0.0 && std::isfinite(c.strain), "shear.strain", c.strain);
+    require(c.drag >= 0.0 && std::isfinite(c.drag), "shear.drag", c.drag);
+    require(c.skin > 0.0 && std::isfinite(c.skin), "neighbor.skin", c.skin);
+    require(c.samples >= 10, "output.samples", c.samples);
+    require(c.snapshotStrain >= 0.0 && std::isfinite(c.snapshotStrain), "output.snapshot-strain", c.snapshotStrain);
+    if (c.out.empty()) throw core::InputError("--out is missing: give the HDF5 output file");
+    const std::filesystem::path outDir = std::filesystem::absolute(c.out).parent_path();
+    if (!std::filesystem::is_directory(outDir))
+        throw core::InputError("--out = '" + c.out + "': the directory '" + outDir.string() + "' does not exist");
+    if (c.resume && !std::filesystem::is_regular_file(c.out + ".checkpoint.h5"))
+        throw core::InputError("--resume: no checkpoint '" + c.out + ".checkpoint.h5' to continue from");
+}
+
+std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfig& c)
+{
+    ShearMdConfig copy = c;
+    const po::options_description d = describe(copy);
+    std::vector<std::pair<std::string, std::string>> out;
+    const auto fmt = [](auto v) {
+        std::ostringstream s;
+        s << std::setprecision(17) << v;
+        return s.str();
+    };
+    out.emplace_back("run.stages", c.stages);
+    out.emplace_back("run.threads", fmt(c.threads));
+    out.emplace_back("run.checkpoint-interval", fmt(c.checkpointInterval));
+    out.emplace_back("particles.count", fmt(c.packing.count));
+    out.emplace_back("particles.large-radius", fmt(c.packing.largeRadius));
+    out.emplace_back("particles.size-ratio", fmt(c.packing.sizeRatio));
+    out.emplace_back("particles.large-fraction", fmt(c.packing.largeFraction));
+    out.emplace_back("material.shear-modulus", fmt(c.material.shearModulus));
+    out.emplace_back("material.poisson-ratio", fmt(c.material.poissonRatio));
+    out.emplace_back("material.density", fmt(c.material.density));
+    out.emplace_back("contact.friction", fmt(c.material.friction));
+    out.emplace_back("contact.damping-ratio", fmt(c.material.dampingRatio));
+    out.emplace_back("packing.phi", fmt(c.phi));
+    out.emplace_back("packing.expand-from", fmt(c.expandFrom));
+    out.emplace_back("packing.insertion-phi", fmt(c.packing.insertionPhi));
+    out.emplace_back("packing.seed", fmt(c.packing.seed));
+    out.emplace_back("packing.from", c.from);
+    out.emplace_back("packing.from-length-unit", fmt(c.fromLengthUnit));
+    out.emplace_back("prepare.compression-time", fmt(c.protocol.compressionTime));
+    out.emplace_back("prepare.damping-time", fmt(c.protocol.dampingTime));
+    out.emplace_back("prepare.max-relaxation-time", fmt(c.protocol.maxRelaxationTime));
+    out.emplace_back("prepare.min-relaxation-time", fmt(c.protocol.minRelaxationTime));
+    out.emplace_back("prepare.expansion-step", fmt(c.protocol.expansionStep));
+    out.emplace_back("shear.inertial-number", fmt(c.inertialNumber));
+    out.emplace_back("shear.rate", fmt(c.shearRate));
+    out.emplace_back("shear.strain", fmt(c.strain));
+    out.emplace_back("shear.drag", fmt(c.drag));
+    out.emplace_back("neighbor.skin", fmt(c.skin));
+    out.emplace_back("output.samples", fmt(c.samples));
+    out.emplace_back("output.snapshot-strain", fmt(c.snapshotStrain));
+    out.emplace_back("output.xyz", c.xyz);
+    // Every described key must be listed here (checked by a test), so the file holds them all.
+    if (out.size() != d.options().size()) throw std::logic_error("resolvedKeys does not list every option");
+    return out;
+}
+
+std::vector<std::pair<std::string, std::string>> keyUnits()
+{
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const Key& k : keyTable()) out.emplace_back(k.name, *k.unit ? k.unit : "1");
+    return out;
 }
 
 } // namespace shear_md

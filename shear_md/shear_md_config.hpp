@@ -8,33 +8,57 @@
 #include <boost/program_options.hpp>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace shear_md {
 
 /// The resolved configuration of one run. SI units throughout.
 struct ShearMdConfig {
+    std::string scene;            ///< scene (INI) file the keys were read from, if any
+    std::string out;              ///< HDF5 output file
+    bool resume = false;          ///< continue `out` from its checkpoint
+    bool help = false;
+
+    std::string stages = "prepare,shear"; ///< run.stages: prepare, shear, or both
+    int threads = 1;              ///< run.threads (OpenMP)
+    double checkpointInterval = 300.0; ///< run.checkpoint-interval: wall seconds between checkpoints
+
     core::prepare::PackingSpec packing;
     core::contact::Material material;
     core::prepare::Protocol protocol;
-    double phi = 0.6623;          ///< target volume fraction
-    double expandFrom = 0.6428;   ///< states below this φ are made by expanding from it
-    double inertialNumber = 1e-3; ///< I = γ̇ d_L √(ρ/P); used unless shearRate is set
-    double shearRate = 0.0;       ///< γ̇ [1/s]; 0 means "from the inertial number"
-    double strain = 0.02;         ///< strain to shear
-    double drag = 0.0;            ///< drag coefficient b [kg/s] of −b c during shear (emulsions)
-    double skin = 10e-6;          ///< neighbour skin [m] (0.1 d_L)
-    int samples = 200;            ///< observations during the shear
-    bool help = false;
+    double phi = 0.6623;          ///< packing.phi
+    double expandFrom = 0.6428;   ///< packing.expand-from
+    std::string from;             ///< packing.from: start from this prepared packing (.h5 or LAMMPS .data)
+    double fromLengthUnit = 0.0;  ///< packing.from-length-unit: SI length of one LAMMPS length unit (0 = d_L)
+
+    double inertialNumber = 1e-3; ///< shear.inertial-number
+    double shearRate = 0.0;       ///< shear.rate [1/s]; 0 = from the inertial number
+    double strain = 0.02;         ///< shear.strain
+    double drag = 0.0;            ///< shear.drag: b [kg/s] of −b(v − γ̇ y x̂)
+    double skin = 10e-6;          ///< neighbor.skin [m]
+    int samples = 200;            ///< output.samples: observations during the shear
+    double snapshotStrain = 0.0;  ///< output.snapshot-strain: strain between snapshots (0 = first and last only)
+    std::string xyz;              ///< output.xyz: extended-XYZ file of the final state (optional)
+
+    bool prepareStage() const { return stages.find("prepare") != std::string::npos; }
+    bool shearStage() const { return stages.find("shear") != std::string::npos; }
 };
 
 /// The options description bound to `config`: keys are section.key, the same on the command line
 /// and in a scene file; the help text gives unit, default and allowed range.
 boost::program_options::options_description describe(ShearMdConfig& config);
 
-/// Parses argv into a validated config; throws core::InputError naming the key on bad input.
+/// Parses argv (and the --scene file, which the command line overrides) into a validated config.
+/// @throws core::InputError naming the key, the value and what is allowed
 ShearMdConfig parse(int argc, const char* const argv[]);
 
 /// Checks ranges that the option parser cannot; throws core::InputError naming the key.
 void validate(const ShearMdConfig& config);
+
+/// Every resolved key = value (scene keys only), for the output file and the summary.
+std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfig& config);
+/// Unit of each key, for the output file.
+std::vector<std::pair<std::string, std::string>> keyUnits();
 
 } // namespace shear_md

@@ -16,9 +16,10 @@ add_executable(unit_tests
   unit/random_stream_test.cpp
   unit/h5_file_test.cpp
   unit/h5md_writer_test.cpp
+  unit/config_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
-target_link_libraries(unit_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl HDF5::HDF5)
+target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config GTest::gtest_main GSL::gsl HDF5::HDF5)
 target_compile_definitions(unit_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -37,3 +38,12 @@ target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GS
 target_compile_definitions(physics_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(physics_tests)
 gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# cli: shear_md as a program — bad inputs (exit code 2, message, no output) and kill -9 + resume.
+add_test(NAME cli.bad_inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:shear_md>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_inputs ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME cli.checkpoint_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_resume.sh $<TARGET_FILE:shear_md>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume PROPERTIES LABELS cli TIMEOUT 300)
