@@ -1,4 +1,14 @@
 # SPDX-License-Identifier: MIT
+# step_timing: whole sheared runs from a LAMMPS data file (used by bench/run next to LAMMPS).
 add_executable(step_timing step_timing.cpp)
 target_link_libraries(step_timing PRIVATE grantherm::core)
 grantherm_set_warnings(step_timing)
+
+# kernels: Google Benchmark of the pair loops, the neighbour build and a whole step.
+if(GRANTHERM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(kernels kernels.cpp)
+  target_link_libraries(kernels PRIVATE grantherm::core benchmark::benchmark)
+  target_compile_definitions(kernels PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  grantherm_set_warnings(kernels)
+endif()
