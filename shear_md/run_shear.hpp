@@ -97,6 +97,8 @@ public:
         if (!config_.xyz.empty())
             core::io::writeExtendedXyz(config_.xyz, sim->particles(), sim->box(), sim->shearRate(), sim->stepCount(),
                                        sim->time(), false);
+        if (!config_.lammps.empty())
+            core::io::writeLammpsData(config_.lammps, sim->box(), sim->particles(), lammpsUnits(), sim->shearRate());
         file_->setAttribute("/", "complete", static_cast<std::int64_t>(1));
         writer_->flush();
         file_->commit();
@@ -108,6 +110,14 @@ public:
 
 private:
     std::string checkpointPath() const { return config_.out + ".checkpoint.h5"; }
+
+    /// LAMMPS reduced units of data files read or written: length packing.from-length-unit (d_L by
+    /// default), mass ρ·length³, time such that k_n = 10⁴ (the anchors' convention).
+    core::io::UnitScale lammpsUnits() const
+    {
+        const double length = config_.fromLengthUnit > 0.0 ? config_.fromLengthUnit : 2.0 * config_.packing.largeRadius;
+        return core::io::hertzReducedUnits(length, config_.material.density, config_.material.effectiveModulus());
+    }
 
     core::io::RunMetadata metadata() const
     {
@@ -152,9 +162,7 @@ private:
             preparedPressure_ = in.readDoubles("/packing/pressure").values.at(0);
             return s;
         }
-        const double length = config_.fromLengthUnit > 0.0 ? config_.fromLengthUnit : 2.0 * config_.packing.largeRadius;
-        const auto units = io::hertzReducedUnits(length, config_.material.density, config_.material.effectiveModulus());
-        io::LammpsData data = io::readLammpsData(config_.from, units, 0.0);
+        io::LammpsData data = io::readLammpsData(config_.from, lammpsUnits(), 0.0);
         if (data.particles.size() != config_.packing.count)
             throw InputError("packing.from = '" + config_.from + "' holds " + std::to_string(data.particles.size()) +
                              " particles but particles.count = " + std::to_string(config_.packing.count));

@@ -57,6 +57,7 @@ const std::vector<Key>& keyTable()
         {"output.samples", "", ">= 10"},
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
         {"output.xyz", "", "a writable path, or empty"},
+        {"output.lammps", "", "a writable path, or empty (atom_style sphere, units of packing.from-length-unit)"},
     };
     return keys;
 }
@@ -124,6 +125,7 @@ po::options_description describe(ShearMdConfig& c)
     key("output.samples", &c.samples, "observations during the shear");
     key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
     key("output.xyz", &c.xyz, "extended-XYZ file of the final state");
+    key("output.lammps", &c.lammps, "LAMMPS data file of the final state");
     return d;
 }
 
@@ -241,6 +243,7 @@ std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfi
     out.emplace_back("output.samples", fmt(c.samples));
     out.emplace_back("output.snapshot-strain", fmt(c.snapshotStrain));
     out.emplace_back("output.xyz", c.xyz);
+    out.emplace_back("output.lammps", c.lammps);
     // Every described key must be listed here (checked by a test), so the file holds them all.
     if (out.size() != d.options().size()) throw std::logic_error("resolvedKeys does not list every option");
     return out;

@@ -40,6 +40,7 @@ struct ShearMdConfig {
     int samples = 200;            ///< output.samples: observations during the shear
     double snapshotStrain = 0.0;  ///< output.snapshot-strain: strain between snapshots (0 = first and last only)
     std::string xyz;              ///< output.xyz: extended-XYZ file of the final state (optional)
+    std::string lammps;           ///< output.lammps: LAMMPS data file of the final state (optional)
 
     bool prepareStage() const { return stages.find("prepare") != std::string::npos; }
     bool shearStage() const { return stages.find("shear") != std::string::npos; }

@@ -46,4 +46,6 @@ add_test(NAME cli.bad_inputs
 add_test(NAME cli.checkpoint_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_resume.sh $<TARGET_FILE:shear_md>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.stages
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_stages)
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages PROPERTIES LABELS cli TIMEOUT 300)
