@@ -152,9 +152,15 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
             if (contacts) contacts->clear();
             const std::size_t begin = slots * k / static_cast<std::size_t>(threads);
             const std::size_t end = slots * (k + 1) / static_cast<std::size_t>(threads);
+            // Accumulate into locals: the partial summaries share cache lines, and updating them
+            // per contact made two threads slower than one (false sharing).
+            ContactSummary local;
+            std::size_t localWorst = slots;
             for (std::size_t slot = begin; slot < end; ++slot)
                 contactOfSlot<kObserve>(law, particles, box, neighbors, store, shearRate, dt, slot, force, torque,
-                                        partial[k], worst[k], contacts);
+                                        local, localWorst, contacts);
+            partial[k] = local;
+            worst[k] = localWorst;
         }
         for (std::size_t k = 0; k < static_cast<std::size_t>(threads); ++k) {
             particles.force += buffers->force[k];
