@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 add_library(core STATIC
+  src/types.cpp
   src/box.cpp
   src/particle_system.cpp
   src/random/random_stream.cpp
@@ -26,7 +27,12 @@ target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE GSL::gsl HDF5::HDF5)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(core PUBLIC OpenMP::OpenMP_CXX)
 endif()
-target_compile_definitions(core PUBLIC GRANTHERM_CODE_VERSION="${GRANTHERM_CODE_VERSION}")
+target_compile_definitions(core PUBLIC GRANTHERM_CODE_VERSION="${GRANTHERM_CODE_VERSION}"
+  # Eigen's SSE packets on 3-vectors cost shuffles on every operation of the pair loop; scalar
+  # code is 1.5x faster there (bench/run). Results stay IEEE-exact either way.
+  EIGEN_DONT_VECTORIZE)
+# sqrt without the errno branch: not -ffast-math (NaN checks and bit-reproducibility are kept).
+target_compile_options(core PUBLIC -fno-math-errno)
 grantherm_set_warnings(core)
 
 install(TARGETS core EXPORT granthermTargets ARCHIVE DESTINATION lib)

@@ -78,13 +78,7 @@ std::string helpText(const char* name, const char* what)
     return text;
 }
 
-void require(bool ok, const char* key, double value)
-{
-    if (ok) return;
-    std::ostringstream msg;
-    msg << key << " = " << value << " is out of range; allowed: " << keyOf(key).allowed;
-    throw core::InputError(msg.str());
-}
+void require(bool ok, const char* key, double value) { core::requireInRange(ok, key, value, keyOf(key).allowed); }
 
 } // namespace
 

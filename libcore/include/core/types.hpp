@@ -41,4 +41,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// Throws InputError "<key> = <value> is out of range; allowed: <allowed>" unless `ok`: the one
+/// wording of every range check, so that messages name the key, the value and the allowed range.
+void requireInRange(bool ok, const char* key, double value, const char* allowed);
+
 } // namespace core

@@ -15,14 +15,6 @@ namespace core::contact {
 
 namespace {
 
-void require(bool ok, const char* key, double value, const char* allowed)
-{
-    if (ok) return;
-    std::ostringstream msg;
-    msg << key << " = " << value << " is out of range; allowed: " << allowed;
-    throw InputError(msg.str());
-}
-
 // Dimensionless damped Hertz collision. With x = δ/δ_s, τ = t ω_s and the scales chosen so that
 // the elastic force is x^{3/2}: x'' = −x^{3/2} − 2ζ (3/2)^{1/2} x^{1/4} x' (k_n = (3/2) x^{1/2} in
 // these units, m* = 1). Start at x = 0 with x' = 1; the collision ends when the force vanishes.
@@ -44,15 +36,15 @@ int collisionRhs(double /*t*/, const double y[], double dydt[], void* params)
 
 void validate(const Material& material)
 {
-    require(material.shearModulus > 0.0 && std::isfinite(material.shearModulus), "material.shear-modulus",
+    requireInRange(material.shearModulus > 0.0 && std::isfinite(material.shearModulus), "material.shear-modulus",
             material.shearModulus, "a finite G > 0 Pa");
-    require(material.poissonRatio > -1.0 && material.poissonRatio < 0.5, "material.poisson-ratio",
+    requireInRange(material.poissonRatio > -1.0 && material.poissonRatio < 0.5, "material.poisson-ratio",
             material.poissonRatio, "-1 < nu < 0.5");
-    require(material.density > 0.0 && std::isfinite(material.density), "material.density",
+    requireInRange(material.density > 0.0 && std::isfinite(material.density), "material.density",
             material.density, "a finite density > 0 kg/m^3");
-    require(material.friction >= 0.0 && std::isfinite(material.friction), "contact.friction",
+    requireInRange(material.friction >= 0.0 && std::isfinite(material.friction), "contact.friction",
             material.friction, "a finite mu >= 0");
-    require(material.dampingRatio >= 0.0 && material.dampingRatio < 1.0, "contact.damping-ratio",
+    requireInRange(material.dampingRatio >= 0.0 && material.dampingRatio < 1.0, "contact.damping-ratio",
             material.dampingRatio, "0 <= zeta < 1");
 }
 
@@ -105,7 +97,7 @@ double restitutionCoefficient(double dampingRatio)
 
 double dampingRatioForRestitution(double restitution)
 {
-    require(restitution > 0.0 && restitution <= 1.0, "contact.restitution", restitution, "0 < e <= 1");
+    requireInRange(restitution > 0.0 && restitution <= 1.0, "contact.restitution", restitution, "0 < e <= 1");
     if (restitution == 1.0) return 0.0;
     gsl_function f;
     f.function = [](double zeta, void* target) {

@@ -267,9 +267,9 @@ struct Series::Impl {
                                                               std::to_string(length) + " frames");
     }
 
-    /// Writes `count` rows of `rowSize` elements at row `first` of a dataset already large enough.
-    void writeRows(hid_t dataset, hid_t memoryType, Index first, Index count, const void* data,
-                   bool isValue) const
+    /// File and memory dataspaces selecting `count` frames from frame `first` (whole frames of
+    /// the value dataset when `isValue`, single entries of step/time otherwise).
+    std::pair<Handle, Handle> selectRows(hid_t dataset, Index first, Index count, bool isValue) const
     {
         Handle space(H5Dget_space(dataset), H5Sclose);
         std::vector<hsize_t> start{static_cast<hsize_t>(first)};
@@ -286,6 +286,14 @@ struct Series::Impl {
         }
         Handle memory(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr),
                       H5Sclose);
+        return {std::move(space), std::move(memory)};
+    }
+
+    /// Writes `count` rows at row `first` of a dataset already large enough.
+    void writeRows(hid_t dataset, hid_t memoryType, Index first, Index count, const void* data,
+                   bool isValue) const
+    {
+        const auto [space, memory] = selectRows(dataset, first, count, isValue);
         if (H5Dwrite(dataset, memoryType, memory.get(), space.get(), H5P_DEFAULT, data) < 0) {
             failHere("cannot write frame " + std::to_string(first));
         }
@@ -295,21 +303,7 @@ struct Series::Impl {
                   bool isValue) const
     {
         if (count == 0) return;
-        Handle space(H5Dget_space(dataset), H5Sclose);
-        std::vector<hsize_t> start{static_cast<hsize_t>(first)};
-        std::vector<hsize_t> extent{static_cast<hsize_t>(count)};
-        if (isValue) {
-            for (Index d : frameShape) {
-                start.push_back(0);
-                extent.push_back(static_cast<hsize_t>(d));
-            }
-        }
-        if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(),
-                                nullptr) < 0) {
-            failHere("cannot select frames");
-        }
-        Handle memory(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr),
-                      H5Sclose);
+        const auto [space, memory] = selectRows(dataset, first, count, isValue);
         if (H5Dread(dataset, memoryType, memory.get(), space.get(), H5P_DEFAULT, data) < 0) {
             failHere("cannot read frames " + std::to_string(first) + "..+" +
                      std::to_string(count));

@@ -10,27 +10,17 @@
 
 namespace core::prepare {
 
-namespace {
-void require(bool ok, const char* key, double value, const char* allowed)
-{
-    if (ok) return;
-    std::ostringstream msg;
-    msg << key << " = " << value << " is out of range; allowed: " << allowed;
-    throw InputError(msg.str());
-}
-} // namespace
-
 void validate(const PackingSpec& spec)
 {
-    require(spec.count >= 2, "particles.count", static_cast<double>(spec.count), "an integer >= 2");
-    require(spec.largeRadius > 0.0 && std::isfinite(spec.largeRadius), "particles.large-radius",
+    requireInRange(spec.count >= 2, "particles.count", static_cast<double>(spec.count), "an integer >= 2");
+    requireInRange(spec.largeRadius > 0.0 && std::isfinite(spec.largeRadius), "particles.large-radius",
             spec.largeRadius, "a finite radius > 0 m");
-    require(spec.sizeRatio > 0.0 && spec.sizeRatio <= 1.0, "particles.size-ratio", spec.sizeRatio,
+    requireInRange(spec.sizeRatio > 0.0 && spec.sizeRatio <= 1.0, "particles.size-ratio", spec.sizeRatio,
             "0 < R_S/R_L <= 1");
-    require(spec.largeFraction >= 0.0 && spec.largeFraction <= 1.0, "particles.large-fraction",
+    requireInRange(spec.largeFraction >= 0.0 && spec.largeFraction <= 1.0, "particles.large-fraction",
             spec.largeFraction, "0 <= fraction <= 1");
     // Random sequential addition of spheres saturates near φ = 0.38 (jamming limit of RSA).
-    require(spec.insertionPhi > 0.0 && spec.insertionPhi <= 0.35, "packing.insertion-phi",
+    requireInRange(spec.insertionPhi > 0.0 && spec.insertionPhi <= 0.35, "packing.insertion-phi",
             spec.insertionPhi, "0 < phi <= 0.35 (random sequential addition saturates at 0.38)");
 }
 
