@@ -198,48 +198,26 @@ void validate(const ShearMdConfig& c)
 
 std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfig& c)
 {
+    // describe() makes the current values the defaults: parsing an empty command line then
+    // yields every key with its resolved value, in the order of the description.
     ShearMdConfig copy = c;
     const po::options_description d = describe(copy);
-    std::vector<std::pair<std::string, std::string>> out;
-    const auto fmt = [](auto v) {
+    po::variables_map vm;
+    const char* const argv[] = {"shear_md"};
+    po::store(po::parse_command_line(1, argv, d), vm);
+    const auto text = [](const boost::any& v) {
         std::ostringstream s;
-        s << std::setprecision(17) << v;
+        s << std::setprecision(17);
+        if (const auto* x = boost::any_cast<double>(&v)) s << *x;
+        else if (const auto* i = boost::any_cast<int>(&v)) s << *i;
+        else if (const auto* n = boost::any_cast<core::Index>(&v)) s << *n;
+        else if (const auto* u = boost::any_cast<std::uint64_t>(&v)) s << *u;
+        else if (const auto* str = boost::any_cast<std::string>(&v)) s << *str;
+        else throw std::logic_error("resolvedKeys: an option of an unformatted type");
         return s.str();
     };
-    out.emplace_back("run.stages", c.stages);
-    out.emplace_back("run.threads", fmt(c.threads));
-    out.emplace_back("run.checkpoint-interval", fmt(c.checkpointInterval));
-    out.emplace_back("particles.count", fmt(c.packing.count));
-    out.emplace_back("particles.large-radius", fmt(c.packing.largeRadius));
-    out.emplace_back("particles.size-ratio", fmt(c.packing.sizeRatio));
-    out.emplace_back("particles.large-fraction", fmt(c.packing.largeFraction));
-    out.emplace_back("material.shear-modulus", fmt(c.material.shearModulus));
-    out.emplace_back("material.poisson-ratio", fmt(c.material.poissonRatio));
-    out.emplace_back("material.density", fmt(c.material.density));
-    out.emplace_back("contact.friction", fmt(c.material.friction));
-    out.emplace_back("contact.damping-ratio", fmt(c.material.dampingRatio));
-    out.emplace_back("packing.phi", fmt(c.phi));
-    out.emplace_back("packing.expand-from", fmt(c.expandFrom));
-    out.emplace_back("packing.insertion-phi", fmt(c.packing.insertionPhi));
-    out.emplace_back("packing.seed", fmt(c.packing.seed));
-    out.emplace_back("packing.from", c.from);
-    out.emplace_back("packing.from-length-unit", fmt(c.fromLengthUnit));
-    out.emplace_back("prepare.compression-time", fmt(c.protocol.compressionTime));
-    out.emplace_back("prepare.damping-time", fmt(c.protocol.dampingTime));
-    out.emplace_back("prepare.max-relaxation-time", fmt(c.protocol.maxRelaxationTime));
-    out.emplace_back("prepare.min-relaxation-time", fmt(c.protocol.minRelaxationTime));
-    out.emplace_back("prepare.expansion-step", fmt(c.protocol.expansionStep));
-    out.emplace_back("shear.inertial-number", fmt(c.inertialNumber));
-    out.emplace_back("shear.rate", fmt(c.shearRate));
-    out.emplace_back("shear.strain", fmt(c.strain));
-    out.emplace_back("shear.drag", fmt(c.drag));
-    out.emplace_back("neighbor.skin", fmt(c.skin));
-    out.emplace_back("output.samples", fmt(c.samples));
-    out.emplace_back("output.snapshot-strain", fmt(c.snapshotStrain));
-    out.emplace_back("output.xyz", c.xyz);
-    out.emplace_back("output.lammps", c.lammps);
-    // Every described key must be listed here (checked by a test), so the file holds them all.
-    if (out.size() != d.options().size()) throw std::logic_error("resolvedKeys does not list every option");
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& option : d.options()) out.emplace_back(option->long_name(), text(vm[option->long_name()].value()));
     return out;
 }
 
