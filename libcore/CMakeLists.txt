@@ -3,6 +3,8 @@ add_library(core STATIC
   src/types.cpp
   src/box.cpp
   src/particle_system.cpp
+  src/probe_force.cpp
+  src/observe/linear_fit.cpp
   src/random/random_stream.cpp
   src/contact/material.cpp
   src/neighbor/neighbor_list.cpp

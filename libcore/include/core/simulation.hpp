@@ -9,6 +9,7 @@
 #include "core/integrate/velocity_verlet.hpp"
 #include "core/neighbor/neighbor_list.hpp"
 #include "core/particle_system.hpp"
+#include "core/probe_force.hpp"
 
 #include <cmath>
 #include <string>
@@ -154,6 +155,10 @@ public:
         checkDrag();
     }
     double drag() const { return drag_; }
+    /// Sets (or removes) the constant probe force f ε_i ẑ of the mobility measurement. A run
+    /// without it carries no charges and pays nothing.
+    void setProbeForce(std::optional<ProbeForce> probe) { probe_ = std::move(probe); }
+    const std::optional<ProbeForce>& probeForce() const { return probe_; }
     /// Threads of the pair loop (OpenMP); results are reproducible for a fixed count.
     void setThreads(int threads) { threads_ = std::max(1, threads); }
     int threads() const { return threads_; }
@@ -219,6 +224,7 @@ private:
                                                                store_, shearRate_, dt_, nullptr, threads_, &buffers_);
         }
         if (drag_ > 0.0) particles_.force.noalias() -= drag_ * particles_.velocity;
+        if (probe_) probe_->apply(particles_);
         monitor_.check(summary_, particles_, dt_, step_);
     }
 
@@ -249,6 +255,7 @@ private:
     std::uint64_t bathSeed_ = 0;
     int threads_ = 1;
     contact::ThreadBuffers buffers_;
+    std::optional<ProbeForce> probe_;
     double dt_ = 0.0;
     double shearRate_ = 0.0;
     double drag_ = 0.0;

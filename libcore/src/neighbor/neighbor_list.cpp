@@ -30,7 +30,16 @@ void NeighborList::build(const ParticleSystem& particles, const Box& box)
         throw InputError(msg.str());
     }
     Vec3i cells;
-    for (int a = 0; a < 3; ++a) cells[a] = static_cast<int>(std::floor(L[a] / range));
+    for (int a = 0; a < 3; ++a) cells[a] = static_cast<int>(std::min(std::floor(L[a] / range), 1024.0));
+    // Cells wider than the range are still correct; in a dilute system cap their number at about
+    // 2N so that the list costs O(N) memory, not O(V/range³).
+    const double maxCells = std::max(27.0, 2.0 * static_cast<double>(particles.size()));
+    while (static_cast<double>(cells.x()) * cells.y() * cells.z() > maxCells && cells.maxCoeff() > 3) {
+        int widest = 0;
+        for (int a = 1; a < 3; ++a)
+            if (cells[a] > cells[widest]) widest = a;
+        cells[widest] = std::max(3, cells[widest] * 3 / 4);
+    }
     pairs_.clear();
     if (cells.minCoeff() < 3)
         buildAllPairs(particles, box);

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+/// Weighted straight-line fit with GSL.
+#include "core/observe/linear_fit.hpp"
+
+#include <gsl/gsl_fit.h>
+
+#include <cmath>
+#include <vector>
+
+namespace core::observe {
+
+LinearFit fitLine(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma, double lo,
+                  double hi)
+{
+    std::vector<double> xs, ys, ws;
+    for (Index k = 0; k < x.size(); ++k) {
+        if (x[k] < lo || x[k] > hi || !std::isfinite(y[k])) continue;
+        const double s = sigma[k];
+        xs.push_back(x[k]);
+        ys.push_back(y[k]);
+        ws.push_back(s > 0.0 && std::isfinite(s) ? 1.0 / (s * s) : 0.0);
+    }
+    if (xs.size() < 3)
+        throw InputError("fit window [" + std::to_string(lo) + ", " + std::to_string(hi) + "] holds " +
+                         std::to_string(xs.size()) + " points; at least 3 are needed");
+    // Points without an error estimate get the mean weight rather than none.
+    double mean = 0.0;
+    int counted = 0;
+    for (const double w : ws)
+        if (w > 0.0) {
+            mean += w;
+            ++counted;
+        }
+    for (double& w : ws)
+        if (w == 0.0) w = counted > 0 ? mean / counted : 1.0;
+    double c0, c1, cov00, cov01, cov11, chisq;
+    gsl_fit_wlinear(xs.data(), 1, ws.data(), 1, ys.data(), 1, xs.size(), &c0, &c1, &cov00, &cov01, &cov11, &chisq);
+    LinearFit fit;
+    fit.intercept = c0;
+    fit.slope = c1;
+    fit.points = static_cast<Index>(xs.size());
+    fit.reducedChiSquare = chisq / static_cast<double>(xs.size() - 2);
+    fit.slopeError = std::sqrt(cov11) * std::sqrt(std::max(1.0, fit.reducedChiSquare));
+    return fit;
+}
+
+} // namespace core::observe

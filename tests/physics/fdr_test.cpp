@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+/// Equilibrium Einstein relation for free Langevin particles: MSD and AD in closed form, T_eff = T.
+#include "core/observe/linear_fit.hpp"
+#include "core/observe/time_correlator.hpp"
+#include "core/probe_force.hpp"
+#include "core/simulation.hpp"
+
+#include "scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using core::Index;
+using core::Simulation;
+using core::contact::FrictionlessHertz;
+
+namespace {
+
+constexpr Index kParticles = 1000;
+constexpr double kTemperature = 1e-14;   // J: thermal speed ≈ 1 m/s for these masses
+constexpr double kFriction = 1e4;         // γ [1/s]
+constexpr double kTimeStep = 1e-6;        // γΔt = 0.01
+constexpr Index kSteps = 30000;           // 300/γ
+constexpr Index kStride = 10;             // samples every 10 steps
+constexpr Index kMaxLag = 300;            // 30/γ
+constexpr int kGroups = 4;                // independent particle groups for the error estimate
+
+/// Spheres of radius 0.1 µm in a 1 cm box, of a material a million times softer than glass:
+/// they practically never touch, and if two do the contact is too soft to matter, so they are
+/// free Langevin particles.
+Simulation<FrictionlessHertz> freeParticles(std::uint64_t seed)
+{
+    core::ParticleSystem ps(kParticles);
+    core::random::RandomStream rng(seed, core::random::StreamId::Test);
+    const double length = 1e-2;
+    for (Index p = 0; p < kParticles; ++p)
+        for (int a = 0; a < 3; ++a) ps.position(a, p) = rng.uniform() * length;
+    Eigen::VectorXi species(kParticles);
+    for (Index p = 0; p < kParticles; ++p) species[p] = static_cast<int>(p % 2);
+    ps.setSpheres(Eigen::VectorXd::Constant(kParticles, 1e-7), species, 2.5e6); // m ≈ 1e-14 kg
+    test::thermalize(ps, kTemperature, seed + 1);
+    auto soft = test::glass();
+    soft.shearModulus *= 1e-6;
+    Simulation<FrictionlessHertz> sim(ps, core::Box(core::Vec3::Constant(length)), test::frictionless(soft), 1e-5,
+                                      kTimeStep);
+    sim.setThermostat(core::integrate::Langevin{kTemperature, kFriction}, seed + 2);
+    return sim;
+}
+
+/// Runs and returns the correlator of unwrapped z with one channel per particle group.
+core::observe::DisplacementCorrelator measure(Simulation<FrictionlessHertz>& sim, int power,
+                                              const Eigen::VectorXd& weight)
+{
+    std::vector<core::observe::Channel> channels;
+    for (int g = 0; g < kGroups; ++g) {
+        Eigen::VectorXd w = Eigen::VectorXd::Zero(kParticles);
+        for (Index p = g; p < kParticles; p += kGroups) w[p] = weight[p] * kGroups / static_cast<double>(kParticles);
+        channels.push_back({"group" + std::to_string(g), w, power});
+    }
+    core::observe::DisplacementCorrelator correlator(kParticles, kMaxLag, 10, channels);
+    const double lz = sim.box().length().z();
+    for (Index s = 0; s < kSteps; ++s) {
+        sim.step();
+        if (s % kStride == 0) {
+            const auto& ps = sim.particles();
+            Eigen::VectorXd z = ps.position.row(2).transpose() + lz * ps.image.row(2).transpose().cast<double>();
+            correlator.add(z);
+        }
+    }
+    return correlator;
+}
+
+} // namespace
+
+TEST(EinsteinRelation, FreeLangevinParticlesGiveClosedFormsAndTeffEqualsT)
+{
+    auto unperturbed = freeParticles(11);
+    const double mass = unperturbed.particles().mass[0];
+    const auto msd = measure(unperturbed, 2, Eigen::VectorXd::Ones(kParticles));
+
+    auto perturbed = freeParticles(21);
+    const double force = 2e-10; // the dynamics is linear: any f is in the linear regime
+    core::ProbeForce probe{force, core::balancedCharges(perturbed.particles().species, 31)};
+    EXPECT_NEAR(probe.charge.sum(), 0.0, 0.0); // balanced
+    perturbed.setProbeForce(probe);
+    const auto ad = measure(perturbed, 1, probe.charge);
+
+    const double sampleTime = kStride * kTimeStep;
+    Eigen::VectorXd lagTime(kMaxLag + 1);
+    for (Index l = 0; l <= kMaxLag; ++l) lagTime[l] = static_cast<double>(l) * sampleTime;
+    // Long-time window: 10/γ to 30/γ, where MSD → 2Dt + const and AD → χ f t + const.
+    const double lo = 10.0 / kFriction;
+    const double hi = 30.0 / kFriction;
+    std::vector<double> teff;
+    double dSum = 0.0, chiSum = 0.0;
+    for (int g = 0; g < kGroups; ++g) {
+        const auto fitMsd = core::observe::fitLine(lagTime, msd.mean(g), msd.standardError(g), lo, hi);
+        const auto fitAd = core::observe::fitLine(lagTime, ad.mean(g), ad.standardError(g), lo, hi);
+        const double diffusion = 0.5 * fitMsd.slope;
+        const double mobility = fitAd.slope / force;
+        dSum += diffusion;
+        chiSum += mobility;
+        teff.push_back(diffusion / mobility);
+    }
+    double mean = 0.0, var = 0.0;
+    for (const double t : teff) mean += t / kGroups;
+    for (const double t : teff) var += (t - mean) * (t - mean) / (kGroups - 1);
+    const double error = std::sqrt(var / kGroups);
+    std::cout << "free Langevin: D = " << dSum / kGroups << " (exact " << kTemperature / (mass * kFriction)
+              << "), chi = " << chiSum / kGroups << " (exact " << 1.0 / (mass * kFriction) << "), T_eff/T = "
+              << mean / kTemperature << " +- " << error / kTemperature << "\n";
+    // Statistical: 3 standard errors of the mean over independent particle groups, and the 2%
+    // of physics.md §10 item 6.
+    EXPECT_NEAR(mean / kTemperature, 1.0, std::max(3.0 * error / kTemperature, 1e-3));
+    EXPECT_NEAR(mean / kTemperature, 1.0, 0.02);
+    // Closed forms at t = 2/γ (ballistic-to-diffusive crossover), within 5 standard errors.
+    // MSD = (2T/mγ)[t − (1 − e^{−γt})/γ]. The force is on from the start (the paper's protocol),
+    // so the window-averaged AD is the stationary drift χ f t at every t, not the switch-on
+    // response (f/mγ)[t − (1 − e^{−γt})/γ] (physics.md §5.1): here they differ by 1.8×.
+    const Index lag = static_cast<Index>(2.0 / kFriction / sampleTime);
+    const double t = lagTime[lag];
+    const double shape = t - (1.0 - std::exp(-kFriction * t)) / kFriction;
+    const double msdExact = 2.0 * kTemperature / (mass * kFriction) * shape;
+    const double adExact = force / (mass * kFriction) * t;
+    for (int g = 0; g < kGroups; ++g) {
+        EXPECT_NEAR(msd.mean(g)[lag], msdExact, 5.0 * msd.standardError(g)[lag]) << "group " << g;
+        EXPECT_NEAR(ad.mean(g)[lag], adExact, 5.0 * ad.standardError(g)[lag]) << "group " << g;
+    }
+}
