@@ -5,6 +5,7 @@ add_library(core STATIC
   src/particle_system.cpp
   src/probe_force.cpp
   src/observe/linear_fit.cpp
+  src/observe/herschel_bulkley.cpp
   src/random/random_stream.cpp
   src/contact/material.cpp
   src/neighbor/neighbor_list.cpp
