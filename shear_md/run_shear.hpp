@@ -248,9 +248,11 @@ private:
             sim.particles().velocity.setZero();
             if (sim.particles().hasRotation()) sim.particles().angularVelocity.setZero();
             sim.setDrag(config_.drag);
-            sim.setShearRate(rate);
+            // Forces (and Δt) from the state at rest, before the flow is switched on: an evaluation
+            // with the shear rate set would advance the springs by one affine step.
             const double overlap = 1.5 * sim.observeNow().maxRelativeOverlap * 2.0 * sim.particles().radius.maxCoeff();
             sim.setTimeStep(integrate::chooseTimeStep(config_.material, sim.particles(), overlap));
+            sim.setShearRate(rate);
             steps = static_cast<Index>(std::ceil(config_.strain / (rate * sim.timeStep())));
             every = std::max<Index>(1, steps / config_.samples);
         }
