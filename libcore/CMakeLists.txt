@@ -7,6 +7,7 @@ add_library(core STATIC
   src/observe/linear_fit.cpp
   src/observe/herschel_bulkley.cpp
   src/observe/linear_response.cpp
+  src/observe/einstein.cpp
   src/random/random_stream.cpp
   src/contact/material.cpp
   src/neighbor/neighbor_list.cpp

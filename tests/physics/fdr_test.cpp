@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// Equilibrium Einstein relation for free Langevin particles: MSD and AD in closed form, T_eff = T.
+#include "core/observe/einstein.hpp"
 #include "core/observe/linear_fit.hpp"
+#include "core/observe/thermo.hpp"
 #include "core/observe/time_correlator.hpp"
 #include "core/probe_force.hpp"
 #include "core/simulation.hpp"
@@ -126,5 +128,37 @@ TEST(EinsteinRelation, FreeLangevinParticlesGiveClosedFormsAndTeffEqualsT)
     for (int g = 0; g < kGroups; ++g) {
         EXPECT_NEAR(msd.mean(g)[lag], msdExact, 5.0 * msd.standardError(g)[lag]) << "group " << g;
         EXPECT_NEAR(ad.mean(g)[lag], adExact, 5.0 * ad.standardError(g)[lag]) << "group " << g;
+    }
+}
+
+TEST(EinsteinRelation, OnePerturbedRunGivesTeffEqualsTForEachSpecies)
+{
+    // The paper's protocol in one run: the force is on from the start, the MSD is the variance of
+    // Δz within each charge group (drift removed), AD = ⟨εΔz⟩; species large and small must give
+    // the same T_eff (the zeroth law holds trivially here: both are at the bath temperature).
+    auto sim = freeParticles(41);
+    const double mass = sim.particles().mass[0];
+    const double force = 2e-10;
+    const core::ProbeForce probe{force, core::balancedCharges(sim.particles().species, 43)};
+    sim.setProbeForce(probe);
+    core::observe::EinsteinMeasurement measurement(sim.particles(), probe.charge, force, kMaxLag, 10);
+    for (Index s = 0; s < kSteps; ++s) {
+        sim.step();
+        if (s % kStride == 0) measurement.add(sim.particles(), sim.box().length().z());
+    }
+    const double sampleTime = kStride * kTimeStep;
+    const double fitFrom = 1.0 / 3.0; // 10/γ to 30/γ
+    for (const int species : {core::observe::kAll, core::kLarge, core::kSmall}) {
+        const auto e = measurement.estimate(species, sampleTime, fitFrom);
+        std::cout << "species " << species << ": D = " << e.diffusion << " +- " << e.diffusionError
+                  << ", chi = " << e.mobility << " +- " << e.mobilityError << ", T_eff/T = " << e.temperature / kTemperature
+                  << " +- " << e.temperatureError / kTemperature << "\n";
+        // The first test measured a spread of 1% per 250 particles; 4% holds a 500-particle
+        // species at > 4σ and still fails for a wrong estimator (e.g. an MSD with the drift left
+        // in it: (χ f t)² is 60× the MSD at 30/γ for this force).
+        constexpr double kTeffTolerance = 0.04;
+        EXPECT_NEAR(e.temperature / kTemperature, 1.0, kTeffTolerance) << "species " << species;
+        EXPECT_NEAR(e.mobility * mass * kFriction, 1.0, kTeffTolerance) << "species " << species;
+        EXPECT_GT(e.temperatureError, 0.0);
     }
 }

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+/// EinsteinMeasurement: MSD and average displacement along z per species, and T_eff = D_z/χ_z.
+#pragma once
+
+#include "core/observe/time_correlator.hpp"
+#include "core/particle_system.hpp"
+
+#include <optional>
+#include <string>
+
+namespace core::observe {
+
+/// Diffusion, mobility and effective temperature of one species (physics.md §5.1).
+struct EinsteinEstimate {
+    double diffusion = 0.0;        ///< D_z = ½ d MSD/dt [m²/s]
+    double diffusionError = 0.0;
+    double mobility = 0.0;         ///< χ_z = (1/f) d AD/dt [s/kg]; NaN without a probe force
+    double mobilityError = 0.0;
+    double temperature = 0.0;      ///< T_eff = D_z/χ_z [J]; NaN without a probe force
+    double temperatureError = 0.0; ///< from the relative errors of D_z and χ_z added in quadrature
+    double fitFrom = 0.0;          ///< fit window [s]
+    double fitTo = 0.0;
+};
+
+/// Curves of one species against the lag time, for the parametric MSD–AD plot.
+struct EinsteinCurves {
+    Eigen::VectorXd lagTime;       ///< [s]
+    Eigen::VectorXd msd, msdError; ///< ⟨Δz²⟩ [m²] (drift removed within each charge group)
+    Eigen::VectorXd ad, adError;   ///< ⟨ε Δz⟩ [m]; empty without a probe force
+};
+
+/// Multiple-time-origin ("window average") MSD and AD of the unwrapped vorticity coordinate,
+/// per species (all, large, small). With a probe force f ε_i ẑ on from the start (the paper's
+/// protocol), the MSD is the variance of Δz within each charge group, which removes the O(f²t²)
+/// drift (physics.md §5.1), and AD = ⟨ε Δz⟩ → χ_z f t.
+class EinsteinMeasurement {
+public:
+    /// @param charge ε_i (empty: no probe force); @param force f [N]
+    /// @param maxLag longest lag in samples; @param originStride samples between time origins
+    EinsteinMeasurement(const ParticleSystem& particles, const Eigen::VectorXd& charge, double force,
+                        Index maxLag, Index originStride);
+
+    /// Adds one sample of the current state (z unwrapped with the image counts).
+    void add(const ParticleSystem& particles, double boxLengthZ);
+
+    /// @param species kAll (−1), kSmall or kLarge; @param sampleTime time between samples [s]
+    EinsteinCurves curves(int species, double sampleTime) const;
+    /// Fits the long-time slopes on lags in [fitFrom·maxLag, maxLag].
+    EinsteinEstimate estimate(int species, double sampleTime, double fitFrom) const;
+
+    bool hasProbe() const { return force_ != 0.0; }
+    Index samples() const { return correlator_.sampleCount(); }
+
+private:
+    struct Layout;
+    EinsteinMeasurement(Layout layout, Index nParticles, double force, Index maxLag, Index originStride);
+
+    /// Channels per (species, charge group): indices of the power-1 and power-2 channels and the
+    /// group's share of its species.
+    struct Group {
+        int species;
+        double charge;
+        double share;
+        Index linear;
+        Index square;
+    };
+    std::vector<Group> groups_;
+    DisplacementCorrelator correlator_;
+    double force_;
+    Index maxLag_;
+};
+
+} // namespace core::observe
