@@ -13,6 +13,7 @@
 #include "core/io/h5md_writer.hpp"
 #include "core/io/lammps_data.hpp"
 #include "core/observe/block_average.hpp"
+#include "core/observe/einstein.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/simulation.hpp"
@@ -239,7 +240,7 @@ private:
         } else {
             if (!preparedPressure_) preparedPressure_ = observe::pressureTensor(sim.particles(), sim.box(), sim.observeNow().virial).contactPressure();
             rate = config_.shearRate;
-            if (rate == 0.0) {
+            if (rate == 0.0 && config_.inertialNumber > 0.0) {
                 if (!(*preparedPressure_ > 0.0))
                     throw InputError("the packing has no pressure, so shear.inertial-number cannot set the rate; give shear.rate");
                 rate = config_.inertialNumber / (diameter * std::sqrt(config_.material.density / *preparedPressure_));
@@ -253,8 +254,26 @@ private:
             const double overlap = 1.5 * sim.observeNow().maxRelativeOverlap * 2.0 * sim.particles().radius.maxCoeff();
             sim.setTimeStep(integrate::chooseTimeStep(config_.material, sim.particles(), overlap));
             sim.setShearRate(rate);
-            steps = static_cast<Index>(std::ceil(config_.strain / (rate * sim.timeStep())));
+            if (config_.temperature > 0.0)
+                sim.setThermostat(integrate::Langevin{config_.temperature, config_.bathFriction}, config_.packing.seed);
+            const double duration = config_.duration > 0.0 ? config_.duration : config_.strain / rate;
+            steps = static_cast<Index>(std::ceil(duration / sim.timeStep()));
             every = std::max<Index>(1, steps / config_.samples);
+        }
+        // The Einstein measurement (MSD, and with a probe force AD, χ_z and T_eff) samples at every
+        // observation; a run that asks for none carries no charges and no correlator.
+        std::optional<observe::EinsteinMeasurement> einstein;
+        const double sampleTime = static_cast<double>(every) * sim.timeStep();
+        if (config_.measuresMsd()) {
+            Eigen::VectorXd charge;
+            if (config_.probeForce > 0.0) {
+                charge = balancedCharges(sim.particles().species, config_.chargeSeed);
+                sim.setProbeForce(ProbeForce{config_.probeForce, charge});
+            }
+            const double runTime = static_cast<double>(steps) * sim.timeStep();
+            const double lagTime = config_.maxLag > 0.0 ? config_.maxLag : 0.2 * runTime;
+            const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime)));
+            einstein.emplace(sim.particles(), charge, config_.probeForce, lags, std::max<Index>(1, lags / 20));
         }
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
@@ -282,6 +301,7 @@ private:
                 nextSnapshot += snapshotEvery;
             }
             if (!observe) continue;
+            if (einstein) einstein->add(sim.particles(), sim.box().length().z());
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
                 p.contactPressure(),
@@ -319,6 +339,56 @@ private:
         progress_.done();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - shearStart).count();
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
+        if (einstein) summariseEinstein(*einstein, sampleTime, rate, blocks[0].estimate().mean);
+    }
+
+    /// D_z, χ_z and T_eff per species: printed with the paper's dimensionless groups and written
+    /// to /results/<species>/ and /curves/<species>/.
+    void summariseEinstein(const core::observe::EinsteinMeasurement& e, double sampleTime, double rate, double pressure)
+    {
+        using namespace core;
+        const double diameter = 2.0 * config_.packing.largeRadius;
+        const char* names[] = {"all", "large", "small"};
+        const int species[] = {observe::kAll, kLarge, kSmall};
+        observe::EinsteinEstimate est[3];
+        std::cout << "Einstein relation along z (lags " << std::setprecision(3) << config_.fitFrom << " to 1 of "
+                  << sampleTime * static_cast<double>(e.curves(observe::kAll, sampleTime).lagTime.size() - 1)
+                  << " s fitted):\n";
+        for (int k = 0; k < 3; ++k) {
+            est[k] = e.estimate(species[k], sampleTime, config_.fitFrom);
+            const auto c = e.curves(species[k], sampleTime);
+            writeResult(*file_, std::string(names[k]) + "/D_z", est[k].diffusion, est[k].diffusionError, "m2 s-1",
+                        "diffusion coefficient along z, slope/2 of the MSD");
+            std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "D_z = " << std::setprecision(4)
+                      << est[k].diffusion << " +- " << std::setprecision(2) << est[k].diffusionError << " m^2/s";
+            if (rate > 0.0) std::cout << " (D/(rate d^2) = " << std::setprecision(3) << est[k].diffusion / (rate * diameter * diameter) << ")";
+            const std::string curves = std::string("/curves/") + names[k];
+            const auto span = [](const Eigen::VectorXd& v) { return std::span<const double>(v.data(), static_cast<std::size_t>(v.size())); };
+            const io::Shape shape{static_cast<Index>(c.lagTime.size())};
+            file_->writeDataset(curves + "/lag_time", span(c.lagTime), shape, "s", "lag time of the correlators");
+            file_->writeDataset(curves + "/msd_z", span(c.msd), shape, "m2", "mean-square displacement along z (within charge groups)");
+            file_->writeDataset(curves + "/msd_z_err", span(c.msdError), shape, "m2", "standard error from origin blocks");
+            if (e.hasProbe()) {
+                writeResult(*file_, std::string(names[k]) + "/chi_z", est[k].mobility, est[k].mobilityError, "s kg-1",
+                            "mobility along z, slope of AD/f");
+                writeResult(*file_, std::string(names[k]) + "/T_eff", est[k].temperature, est[k].temperatureError, "J",
+                            "effective temperature D_z/chi_z");
+                file_->writeDataset(curves + "/ad_z", span(c.ad), shape, "m", "average displacement <eps dz> along z");
+                file_->writeDataset(curves + "/ad_z_err", span(c.adError), shape, "m", "standard error from origin blocks");
+                std::cout << "  chi_z = " << std::setprecision(4) << est[k].mobility << " +- " << std::setprecision(2)
+                          << est[k].mobilityError << " s/kg  T_eff = " << std::setprecision(4) << est[k].temperature
+                          << " +- " << std::setprecision(2) << est[k].temperatureError << " J";
+                if (pressure > 0.0) std::cout << " (T_eff/(P d^3) = " << std::setprecision(3) << est[k].temperature / (pressure * diameter * diameter * diameter) << ")";
+            }
+            std::cout << "\n";
+        }
+        std::cout << "  D_s/D_l = " << std::setprecision(4) << est[2].diffusion / est[1].diffusion;
+        if (e.hasProbe())
+            std::cout << "  chi_s/chi_l = " << est[2].mobility / est[1].mobility << "  f/(P d^2) = "
+                      << config_.probeForce / (pressure * diameter * diameter);
+        std::cout << "  (d_l/d_s = " << 1.0 / config_.packing.sizeRatio << ")\n";
+        file_->setAttribute("/curves", "fit_from", est[0].fitFrom);
+        file_->setAttribute("/curves", "fit_to", est[0].fitTo);
     }
 
     void summarise(core::Simulation<Law>& sim, const std::vector<core::observe::BlockAverage>& blocks, double rate,
@@ -329,10 +399,10 @@ private:
         const auto estimate = [&](int k) { return blocks[static_cast<std::size_t>(k)].estimate(); };
         const auto pressure = estimate(0);
         const double phi = observe::volumeFraction(sim.particles(), sim.box());
-        const double inertial = rate * diameter * std::sqrt(config_.material.density / pressure.mean);
+        const double inertial = pressure.mean > 0.0 ? rate * diameter * std::sqrt(config_.material.density / pressure.mean) : 0.0;
         const double contactTime = M_PI * sim.timeStep() * integrate::TimeStepRule::kCollectiveFactor /
                                    integrate::TimeStepRule::kTargetOmegaDt;
-        std::cout << "sheared: rate = " << std::setprecision(4) << rate << " 1/s to strain " << sim.box().strain()
+        std::cout << (rate > 0.0 ? "sheared" : "ran") << ": rate = " << std::setprecision(4) << rate << " 1/s to strain " << sim.box().strain()
                   << ", dt = " << sim.timeStep() << " s\n  phi       " << std::setprecision(5) << phi << "\n";
         for (int k = 0; k < ShearObservables::kCount; ++k) {
             const auto e = estimate(k);

@@ -49,10 +49,18 @@ const std::vector<Key>& keyTable()
         {"prepare.max-relaxation-time", "tau", ">= prepare.min-relaxation-time"},
         {"prepare.min-relaxation-time", "tau", ">= 0"},
         {"prepare.expansion-step", "", "0 < dphi <= 0.05"},
-        {"shear.inertial-number", "", "> 0; sets the rate when shear.rate = 0"},
+        {"shear.inertial-number", "", ">= 0; sets the rate when shear.rate = 0 (0 with shear.rate = 0: no shear)"},
         {"shear.rate", "1/s", ">= 0 (0: from the inertial number)"},
         {"shear.strain", "", ">= 0"},
         {"shear.drag", "kg/s", ">= 0"},
+        {"shear.duration", "s", ">= 0 (0: run to shear.strain; needed when there is no shear)"},
+        {"thermostat.temperature", "J", ">= 0 (0: no thermostat)"},
+        {"thermostat.friction", "1/s", "> 0 when thermostat.temperature > 0"},
+        {"measure.msd", "", "0 or 1"},
+        {"measure.probe-force", "N", ">= 0 (0: no probe force, no charges)"},
+        {"measure.max-lag", "s", ">= 0 (0: a fifth of the run)"},
+        {"measure.fit-from", "", "0 <= fraction < 1"},
+        {"measure.charge-seed", "", "any unsigned integer"},
         {"neighbor.skin", "m", "> 0"},
         {"output.samples", "", ">= 10"},
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
@@ -115,6 +123,14 @@ po::options_description describe(ShearMdConfig& c)
     key("shear.rate", &c.shearRate, "shear rate");
     key("shear.strain", &c.strain, "strain to shear");
     key("shear.drag", &c.drag, "drag coefficient b of the force -b(v - rate y x)");
+    key("shear.duration", &c.duration, "duration of the shear stage instead of a strain");
+    key("thermostat.temperature", &c.temperature, "temperature of a Langevin bath on peculiar velocities");
+    key("thermostat.friction", &c.bathFriction, "friction rate of the bath");
+    d.add_options()("measure.msd", po::value(&c.msdFlag)->default_value(c.msdFlag), helpText("measure.msd", "measure the MSD along z and D_z per species").c_str());
+    key("measure.probe-force", &c.probeForce, "probe force f on each particle, +-f along z (mobility, T_eff)");
+    key("measure.max-lag", &c.maxLag, "longest lag of the MSD and AD");
+    key("measure.fit-from", &c.fitFrom, "start of the slope-fit window, as a fraction of max-lag");
+    key("measure.charge-seed", &c.chargeSeed, "seed of the probe charges");
     key("neighbor.skin", &c.skin, "Verlet-list skin");
     key("output.samples", &c.samples, "observations during the shear");
     key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
@@ -181,7 +197,19 @@ void validate(const ShearMdConfig& c)
     require(c.protocol.minRelaxationTime >= 0.0 && std::isfinite(c.protocol.minRelaxationTime), "prepare.min-relaxation-time", c.protocol.minRelaxationTime);
     require(c.protocol.maxRelaxationTime >= c.protocol.minRelaxationTime && std::isfinite(c.protocol.maxRelaxationTime), "prepare.max-relaxation-time", c.protocol.maxRelaxationTime);
     require(c.protocol.expansionStep > 0.0 && c.protocol.expansionStep <= 0.05, "prepare.expansion-step", c.protocol.expansionStep);
-    require(c.inertialNumber > 0.0 && std::isfinite(c.inertialNumber), "shear.inertial-number", c.inertialNumber);
+    require(c.inertialNumber >= 0.0 && std::isfinite(c.inertialNumber), "shear.inertial-number", c.inertialNumber);
+    require(c.duration >= 0.0 && std::isfinite(c.duration), "shear.duration", c.duration);
+    if (c.inertialNumber == 0.0 && c.shearRate == 0.0 && c.duration == 0.0 && c.shearStage())
+        throw core::InputError("shear.inertial-number = 0 and shear.rate = 0 (no shear) need shear.duration > 0");
+    require(c.temperature >= 0.0 && std::isfinite(c.temperature), "thermostat.temperature", c.temperature);
+    require(c.temperature == 0.0 || (c.bathFriction > 0.0 && std::isfinite(c.bathFriction)), "thermostat.friction", c.bathFriction);
+    require(c.msdFlag == 0 || c.msdFlag == 1, "measure.msd", c.msdFlag);
+    require(c.probeForce >= 0.0 && std::isfinite(c.probeForce), "measure.probe-force", c.probeForce);
+    require(c.maxLag >= 0.0 && std::isfinite(c.maxLag), "measure.max-lag", c.maxLag);
+    require(c.fitFrom >= 0.0 && c.fitFrom < 1.0, "measure.fit-from", c.fitFrom);
+    if (c.resume && (c.msdFlag == 1 || c.probeForce > 0.0))
+        throw core::InputError("--resume with measure.msd or measure.probe-force: the correlators are not "
+                               "checkpointed yet; rerun the measurement from the start");
     require(c.shearRate >= 0.0 && std::isfinite(c.shearRate), "shear.rate", c.shearRate);
     require(c.strain >= 0.0 && std::isfinite(c.strain), "shear.strain", c.strain);
     require(c.drag >= 0.0 && std::isfinite(c.drag), "shear.drag", c.drag);

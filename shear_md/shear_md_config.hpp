@@ -7,6 +7,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,12 +37,21 @@ struct ShearMdConfig {
     double shearRate = 0.0;       ///< shear.rate [1/s]; 0 = from the inertial number
     double strain = 0.02;         ///< shear.strain
     double drag = 0.0;            ///< shear.drag: b [kg/s] of −b(v − γ̇ y x̂)
+    double duration = 0.0;        ///< shear.duration [s]: run this long instead of to shear.strain (0 = use the strain)
     double skin = 10e-6;          ///< neighbor.skin [m]
+    double temperature = 0.0;     ///< thermostat.temperature [J]: BAOAB bath on peculiar velocities (0 = none)
+    double bathFriction = 0.0;    ///< thermostat.friction γ [1/s]
+    int msdFlag = 0;              ///< measure.msd (0/1): MSD along z per species, D_z
+    double probeForce = 0.0;      ///< measure.probe-force f [N]: charges ±1, mobility χ_z and T_eff (0 = none)
+    double maxLag = 0.0;          ///< measure.max-lag [s]: longest lag of the correlators (0 = a fifth of the run)
+    double fitFrom = 0.5;         ///< measure.fit-from: slopes fitted on lags in [fit-from·max-lag, max-lag]
+    std::uint64_t chargeSeed = 1; ///< measure.charge-seed
     int samples = 200;            ///< output.samples: observations during the shear
     double snapshotStrain = 0.0;  ///< output.snapshot-strain: strain between snapshots (0 = first and last only)
     std::string xyz;              ///< output.xyz: extended-XYZ file of the final state (optional)
     std::string lammps;           ///< output.lammps: LAMMPS data file of the final state (optional)
 
+    bool measuresMsd() const { return msdFlag == 1 || probeForce > 0.0; }
     bool prepareStage() const { return stages.find("prepare") != std::string::npos; }
     bool shearStage() const { return stages.find("shear") != std::string::npos; }
 };

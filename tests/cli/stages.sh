@@ -39,5 +39,16 @@ grep -q "xy xz yz" final.data || fail "LAMMPS file lacks the tilt line"
 "$exe" "${common[@]}" --run.stages shear --packing.from final.data --out again.h5 > again.log \
     || fail "LAMMPS data file written by shear_md cannot be read back"
 head -2 final.xyz | grep -q 'Lattice=' || fail "extended XYZ lacks the lattice"
+
+# The Einstein measurement writes D_z, chi_z, T_eff per species with errors and the curves, and
+# a run that asks for none writes none (no charges, no correlator).
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --measure.probe-force 1e-3 \
+    --out einstein.h5 > einstein.log || fail "run with the probe force failed"
+for d in /results/all/D_z /results/large/chi_z /results/small/T_eff_err /curves/all/msd_z /curves/large/ad_z; do
+    h5dump -d "$d" einstein.h5 > /dev/null 2>&1 || fail "missing $d"
+done
+h5dump -d /results/all/T_eff einstein.h5 | grep -qiE 'nan|inf' && fail "T_eff is not finite"
+grep -q "T_eff" einstein.log || fail "no T_eff in the summary"
+h5dump -H -d /results/all/T_eff shear.h5 > /dev/null 2>&1 && fail "a run without the probe wrote T_eff"
 echo "stages test: prepare -> file -> shear identical to one run; layout and units checked ($datasets datasets)"
 echo "1 passed, 0 failed"
