@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -289,6 +290,7 @@ private:
         double nextSnapshot = sim.box().strain() + snapshotEvery;
         if (counters) nextSnapshot = counters->at("next_snapshot_strain");
 
+        shearStartTime_ = counters ? counters->at("shear_start_time") : sim.time();
         auto lastCheckpoint = std::chrono::steady_clock::now();
         const auto shearStart = lastCheckpoint;
         const Index firstStep = first;
@@ -302,6 +304,7 @@ private:
             }
             if (!observe) continue;
             if (einstein) einstein->add(sim.particles(), sim.box().length().z());
+            recordPrefix(s, steps, every, sim, einstein ? &*einstein : nullptr, sampleTime, shearStart);
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
                 p.contactPressure(),
@@ -326,7 +329,8 @@ private:
                 io::writeCheckpointFile(checkpointPath(), sim.state(),
                                         {{"stage", 1.0}, {"step_in_stage", static_cast<double>(s)},
                                          {"shear_rate", rate}, {"steps", static_cast<double>(steps)},
-                                         {"every", static_cast<double>(every)}, {"next_snapshot_strain", nextSnapshot}});
+                                         {"every", static_cast<double>(every)}, {"next_snapshot_strain", nextSnapshot},
+                                         {"shear_start_time", shearStartTime_}});
                 lastCheckpoint = std::chrono::steady_clock::now();
             }
             const double wall = std::chrono::duration<double>(now - shearStart).count();
@@ -340,6 +344,111 @@ private:
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - shearStart).count();
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
         if (einstein) summariseEinstein(*einstein, sampleTime, rate, blocks[0].estimate().mean);
+        errorAgainstRunTime(*series[1]);
+    }
+
+    /// One row of the error-against-run-time table: the Einstein estimates on a prefix of the run.
+    struct Prefix {
+        double fraction, time, wall, strain;
+        core::observe::EinsteinEstimate einstein;
+    };
+
+    /// At 1/16, 1/8, … 1 of the run, keeps the Einstein estimates of the data so far (the shear
+    /// stress is re-estimated from its series at the end).
+    void recordPrefix(core::Index s, core::Index steps, core::Index every, core::Simulation<Law>& sim,
+                      const core::observe::EinsteinMeasurement* einstein, double sampleTime,
+                      std::chrono::steady_clock::time_point start)
+    {
+        // Observations come every `every` steps: a prefix is taken at the last one before its end.
+        const double fraction = static_cast<double>(s + every) / static_cast<double>(steps);
+        if (prefixes_.size() >= kPrefixCount || fraction <= kPrefixFractions[prefixes_.size()]) return;
+        Prefix row{kPrefixFractions[prefixes_.size()], sim.time() - shearStartTime_,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.box().strain(), {}};
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        row.einstein = {nan, nan, nan, nan, nan, nan, nan, nan};
+        if (einstein) {
+            try {
+                row.einstein = einstein->estimate(core::observe::kAll, sampleTime, config_.fitFrom);
+            } catch (const core::InputError&) {
+                // The run is still shorter than the fit window: no estimate yet (NaN in the table).
+            }
+        }
+        prefixes_.push_back(row);
+    }
+
+    /// The estimate and its standard error as functions of run time (the user's "error against run
+    /// time"): printed as a table with the slope of log(error) against log(time), ≈ −½ once the
+    /// run is long enough for the errors to be statistical; written to /results/error_vs_time.
+    void errorAgainstRunTime(core::io::Series& shearStress)
+    {
+        using namespace core;
+        if (prefixes_.empty()) return;
+        const std::vector<double> stress = shearStress.values();
+        const std::size_t n = prefixes_.size();
+        std::vector<double> fraction(n), time(n), wall(n), strain(n), sxy(n), sxyErr(n), d(n), dErr(n), chi(n), chiErr(n),
+            teff(n), teffErr(n);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        for (std::size_t k = 0; k < n; ++k) {
+            const Prefix& p = prefixes_[k];
+            fraction[k] = p.fraction;
+            time[k] = p.time;
+            wall[k] = p.wall;
+            strain[k] = p.strain;
+            const auto count = static_cast<std::size_t>(std::llround(p.fraction * static_cast<double>(stress.size())));
+            sxy[k] = sxyErr[k] = nan;
+            if (count >= 20) {
+                const auto e = observe::estimateFromBlocks(std::span<const double>(stress.data(), count), 10);
+                sxy[k] = e.mean;
+                sxyErr[k] = e.standardError;
+            }
+            d[k] = p.einstein.diffusion;
+            dErr[k] = p.einstein.diffusionError;
+            chi[k] = p.einstein.mobility;
+            chiErr[k] = p.einstein.mobilityError;
+            teff[k] = p.einstein.temperature;
+            teffErr[k] = p.einstein.temperatureError;
+        }
+        const auto slope = [&](const std::vector<double>& err) {
+            // Least-squares slope of log(err) against log(time) over the finite points.
+            double sx = 0, sy = 0, sxx = 0, sxy2 = 0;
+            int m = 0;
+            for (std::size_t k = 0; k < n; ++k) {
+                if (!(err[k] > 0.0) || !std::isfinite(err[k])) continue;
+                const double x = std::log(time[k]);
+                const double y = std::log(err[k]);
+                sx += x, sy += y, sxx += x * x, sxy2 += x * y, ++m;
+            }
+            return m >= 3 ? (m * sxy2 - sx * sy) / (m * sxx - sx * sx) : nan;
+        };
+        std::cout << "error against run time (block errors on growing prefixes):\n"
+                  << "  fraction   time [s]   strain   wall [s]   sigma_xy [Pa]          D_z(all) [m^2/s]       T_eff(all) [J]\n";
+        for (std::size_t k = 0; k < n; ++k)
+            std::cout << "  " << std::setw(8) << std::setprecision(4) << fraction[k] << std::setw(11) << std::setprecision(3)
+                      << time[k] << std::setw(9) << strain[k] << std::setw(10) << wall[k] << "   " << std::setprecision(4)
+                      << sxy[k] << " +- " << std::setprecision(2) << sxyErr[k] << "   " << std::setprecision(4) << d[k]
+                      << " +- " << std::setprecision(2) << dErr[k] << "   " << std::setprecision(4) << teff[k] << " +- "
+                      << std::setprecision(2) << teffErr[k] << "\n";
+        std::cout << "  slope of log(error) vs log(time): sigma_xy " << std::setprecision(3) << slope(sxyErr) << ", D_z "
+                  << slope(dErr) << ", chi_z " << slope(chiErr) << ", T_eff " << slope(teffErr) << " (-1/2 when converged)\n";
+        const io::Shape shape{static_cast<Index>(n)};
+        const auto put = [&](const char* name, const std::vector<double>& v, const char* unit, const char* what) {
+            file_->writeDataset(std::string("/results/error_vs_time/") + name, std::span<const double>(v), shape, unit, what);
+        };
+        put("fraction", fraction, "1", "fraction of the run");
+        put("time", time, "s", "simulated time at the end of the prefix");
+        put("wall_time", wall, "s", "wall-clock time of the prefix");
+        put("strain", strain, "1", "cumulative strain at the end of the prefix");
+        put("sigma_xy", sxy, "Pa", "contact shear stress on the prefix");
+        put("sigma_xy_err", sxyErr, "Pa", "its standard error from 10 blocks");
+        put("D_z", d, "m2 s-1", "D_z of all particles on the prefix");
+        put("D_z_err", dErr, "m2 s-1", "its standard error");
+        put("chi_z", chi, "s kg-1", "chi_z of all particles on the prefix");
+        put("chi_z_err", chiErr, "s kg-1", "its standard error");
+        put("T_eff", teff, "J", "T_eff of all particles on the prefix");
+        put("T_eff_err", teffErr, "J", "its standard error");
+        const std::vector<double> slopes{slope(sxyErr), slope(dErr), slope(chiErr), slope(teffErr)};
+        file_->writeDataset("/results/error_vs_time/log_slopes", std::span<const double>(slopes), io::Shape{4}, "1",
+                            "d log(error)/d log(time) of sigma_xy, D_z, chi_z, T_eff");
     }
 
     /// D_z, χ_z and T_eff per species: printed with the paper's dimensionless groups and written
@@ -438,6 +547,10 @@ private:
     std::optional<core::io::H5mdWriter> writer_;
     std::optional<core::SimulationState> start_;
     std::optional<double> preparedPressure_;
+    static constexpr std::size_t kPrefixCount = 5;
+    static constexpr double kPrefixFractions[kPrefixCount] = {0.0625, 0.125, 0.25, 0.5, 1.0};
+    std::vector<Prefix> prefixes_;
+    double shearStartTime_ = 0.0; ///< simulated time at which the shear stage began [s]
 };
 
 /// The whole run for one compiled contact law.

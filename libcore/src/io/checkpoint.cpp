@@ -159,7 +159,7 @@ SimulationState readState(const H5File& file, const std::string& group, std::map
         counters->clear();
         // Counters are the attributes named counter.<key>; the reader asks for the known names.
         for (const char* key : {"stage", "step_in_stage", "samples", "snapshots", "next_snapshot_strain", "shear_rate",
-                                "steps", "every", "checkpoints", "wall_seconds"}) {
+                                "steps", "every", "checkpoints", "wall_seconds", "shear_start_time"}) {
             const std::string name = std::string("counter.") + key;
             if (file.hasAttribute(group, name)) (*counters)[key] = file.doubleAttribute(group, name);
         }
