@@ -272,9 +272,14 @@ private:
                 sim.setProbeForce(ProbeForce{config_.probeForce, charge});
             }
             const double runTime = static_cast<double>(steps) * sim.timeStep();
-            const double lagTime = config_.maxLag > 0.0 ? config_.maxLag : 0.2 * runTime;
+            const double lagTime = config_.maxLag > 0.0 ? config_.maxLag : runTime / 16.0;
             const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime)));
-            einstein.emplace(sim.particles(), charge, config_.probeForce, lags, std::max<Index>(1, lags / 20));
+            // Up to 8 independent time blocks of at least two longest lags carry the errors.
+            const Index totalSamples = steps / every;
+            const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
+            const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
+            einstein.emplace(sim.particles(), charge, config_.probeForce, lags, std::max<Index>(1, lags / 20),
+                             samplesPerBlock);
         }
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
@@ -369,6 +374,10 @@ private:
         if (einstein) {
             try {
                 row.einstein = einstein->estimate(core::observe::kAll, sampleTime, config_.fitFrom);
+                // Only block errors are comparable across prefixes: before two blocks are complete
+                // the error is the fit's lower bound, and is left out of the table.
+                if (row.einstein.blocks < 2)
+                    row.einstein.diffusionError = row.einstein.mobilityError = row.einstein.temperatureError = nan;
             } catch (const core::InputError&) {
                 // The run is still shorter than the fit window: no estimate yet (NaN in the table).
             }
@@ -460,11 +469,14 @@ private:
         const char* names[] = {"all", "large", "small"};
         const int species[] = {observe::kAll, kLarge, kSmall};
         observe::EinsteinEstimate est[3];
+        for (int k = 0; k < 3; ++k) est[k] = e.estimate(species[k], sampleTime, config_.fitFrom);
         std::cout << "Einstein relation along z (lags " << std::setprecision(3) << config_.fitFrom << " to 1 of "
                   << sampleTime * static_cast<double>(e.curves(observe::kAll, sampleTime).lagTime.size() - 1)
-                  << " s fitted):\n";
+                  << " s fitted; errors from "
+                  << (est[0].blocks > 0 ? std::to_string(est[0].blocks) + " independent time blocks"
+                                        : std::string("the fit only (run too short for blocks): a lower bound"))
+                  << "):\n";
         for (int k = 0; k < 3; ++k) {
-            est[k] = e.estimate(species[k], sampleTime, config_.fitFrom);
             const auto c = e.curves(species[k], sampleTime);
             writeResult(*file_, std::string(names[k]) + "/D_z", est[k].diffusion, est[k].diffusionError, "m2 s-1",
                         "diffusion coefficient along z, slope/2 of the MSD");

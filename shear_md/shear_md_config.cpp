@@ -58,7 +58,7 @@ const std::vector<Key>& keyTable()
         {"thermostat.friction", "1/s", "> 0 when thermostat.temperature > 0"},
         {"measure.msd", "", "0 or 1"},
         {"measure.probe-force", "N", ">= 0 (0: no probe force, no charges)"},
-        {"measure.max-lag", "s", ">= 0 (0: a fifth of the run)"},
+        {"measure.max-lag", "s", ">= 0 (0: a sixteenth of the run)"},
         {"measure.fit-from", "", "0 <= fraction < 1"},
         {"measure.charge-seed", "", "any unsigned integer"},
         {"neighbor.skin", "m", "> 0"},

@@ -43,7 +43,7 @@ struct ShearMdConfig {
     double bathFriction = 0.0;    ///< thermostat.friction γ [1/s]
     int msdFlag = 0;              ///< measure.msd (0/1): MSD along z per species, D_z
     double probeForce = 0.0;      ///< measure.probe-force f [N]: charges ±1, mobility χ_z and T_eff (0 = none)
-    double maxLag = 0.0;          ///< measure.max-lag [s]: longest lag of the correlators (0 = a fifth of the run)
+    double maxLag = 0.0;          ///< measure.max-lag [s]: longest lag of the correlators (0 = a sixteenth of the run)
     double fitFrom = 0.5;         ///< measure.fit-from: slopes fitted on lags in [fit-from·max-lag, max-lag]
     std::uint64_t chargeSeed = 1; ///< measure.charge-seed
     int samples = 200;            ///< output.samples: observations during the shear

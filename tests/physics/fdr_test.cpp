@@ -141,7 +141,8 @@ TEST(EinsteinRelation, OnePerturbedRunGivesTeffEqualsTForEachSpecies)
     const double force = 2e-10;
     const core::ProbeForce probe{force, core::balancedCharges(sim.particles().species, 43)};
     sim.setProbeForce(probe);
-    core::observe::EinsteinMeasurement measurement(sim.particles(), probe.charge, force, kMaxLag, 10);
+    constexpr Index kBlockSamples = 600; // 5 independent blocks of 2 maxLag
+    core::observe::EinsteinMeasurement measurement(sim.particles(), probe.charge, force, kMaxLag, 10, kBlockSamples);
     for (Index s = 0; s < kSteps; ++s) {
         sim.step();
         if (s % kStride == 0) measurement.add(sim.particles(), sim.box().length().z());
@@ -159,6 +160,11 @@ TEST(EinsteinRelation, OnePerturbedRunGivesTeffEqualsTForEachSpecies)
         constexpr double kTeffTolerance = 0.04;
         EXPECT_NEAR(e.temperature / kTemperature, 1.0, kTeffTolerance) << "species " << species;
         EXPECT_NEAR(e.mobility * mass * kFriction, 1.0, kTeffTolerance) << "species " << species;
-        EXPECT_GT(e.temperatureError, 0.0);
+        // The block error must cover the deviation (statistical bound, 4σ) and be of the size the
+        // first test measured (1% per 250 particles, so 0.5–3% here): neither 0 nor absurd.
+        EXPECT_EQ(e.blocks, 5);
+        EXPECT_LT(std::abs(e.temperature - kTemperature), 4.0 * e.temperatureError) << "species " << species;
+        EXPECT_GT(e.temperatureError / kTemperature, 0.003);
+        EXPECT_LT(e.temperatureError / kTemperature, 0.05);
     }
 }

@@ -6,6 +6,7 @@
 #include "core/observe/thermo.hpp"
 
 #include <cmath>
+#include <utility>
 #include <limits>
 
 namespace core::observe {
@@ -17,7 +18,7 @@ struct EinsteinMeasurement::Layout {
 };
 
 EinsteinMeasurement::EinsteinMeasurement(const ParticleSystem& particles, const Eigen::VectorXd& charge, double force,
-                                         Index maxLag, Index originStride)
+                                         Index maxLag, Index originStride, Index samplesPerBlock)
     : EinsteinMeasurement(
           [&] {
               // Each (species, charge) group contributes the mean and the mean square of Δz over its
@@ -45,13 +46,15 @@ EinsteinMeasurement::EinsteinMeasurement(const ParticleSystem& particles, const 
               }
               return layout;
           }(),
-          particles.size(), charge.size() == particles.size() ? force : 0.0, maxLag, originStride)
+          particles.size(), charge.size() == particles.size() ? force : 0.0, maxLag, originStride, samplesPerBlock)
 {
 }
 
-EinsteinMeasurement::EinsteinMeasurement(Layout layout, Index nParticles, double force, Index maxLag, Index originStride)
-    : groups_(std::move(layout.groups)),
-      correlator_(nParticles, maxLag, originStride, std::move(layout.channels)), force_(force), maxLag_(maxLag)
+EinsteinMeasurement::EinsteinMeasurement(Layout layout, Index nParticles, double force, Index maxLag, Index originStride,
+                                         Index samplesPerBlock)
+    : groups_(std::move(layout.groups)), channels_(layout.channels),
+      correlator_(nParticles, maxLag, originStride, std::move(layout.channels)), force_(force), maxLag_(maxLag),
+      originStride_(originStride), samplesPerBlock_(samplesPerBlock)
 {
 }
 
@@ -59,10 +62,22 @@ void EinsteinMeasurement::add(const ParticleSystem& particles, double boxLengthZ
 {
     const Eigen::VectorXd z =
         particles.position.row(2).transpose() + boxLengthZ * particles.image.row(2).transpose().cast<double>();
+    // Each time block has its own correlator, fed only its own samples: block estimates are
+    // independent once blocks are longer than the correlation time (hence ≥ 2 maxLag).
+    if (samplesPerBlock_ > 0) {
+        const auto block = static_cast<std::size_t>(correlator_.sampleCount() / samplesPerBlock_);
+        if (block >= blocks_.size()) blocks_.emplace_back(correlator_.particleCount(), maxLag_, originStride_, channels_);
+        blocks_[block].add(z);
+    }
     correlator_.add(z);
 }
 
 EinsteinCurves EinsteinMeasurement::curves(int species, double sampleTime) const
+{
+    return curvesOf(correlator_, species, sampleTime);
+}
+
+EinsteinCurves EinsteinMeasurement::curvesOf(const DisplacementCorrelator& correlator, int species, double sampleTime) const
 {
     EinsteinCurves c;
     c.lagTime = Eigen::VectorXd::LinSpaced(maxLag_ + 1, 0.0, static_cast<double>(maxLag_) * sampleTime);
@@ -74,19 +89,31 @@ EinsteinCurves EinsteinMeasurement::curves(int species, double sampleTime) const
     }
     for (const Group& g : groups_) {
         if (g.species != species) continue;
-        const Eigen::VectorXd mean = correlator_.mean(g.linear);
-        const Eigen::VectorXd square = correlator_.mean(g.square);
+        const Eigen::VectorXd mean = correlator.mean(g.linear);
+        const Eigen::VectorXd square = correlator.mean(g.square);
         // Variance within the group: ⟨Δz²⟩ − ⟨Δz⟩² (the drift of the group removed).
         c.msd += g.share * (square - mean.cwiseProduct(mean));
-        c.msdError += (g.share * correlator_.standardError(g.square)).cwiseAbs2();
+        c.msdError += (g.share * correlator.standardError(g.square)).cwiseAbs2();
         if (hasProbe()) {
             c.ad += g.share * g.charge * mean;
-            c.adError += (g.share * correlator_.standardError(g.linear)).cwiseAbs2();
+            c.adError += (g.share * correlator.standardError(g.linear)).cwiseAbs2();
         }
     }
     c.msdError = c.msdError.cwiseSqrt();
     if (hasProbe()) c.adError = c.adError.cwiseSqrt();
     return c;
+}
+
+std::pair<double, double> EinsteinMeasurement::slopes(const DisplacementCorrelator& correlator, int species,
+                                                     double sampleTime, double fitFrom) const
+{
+    const EinsteinCurves c = curvesOf(correlator, species, sampleTime);
+    const double lo = fitFrom * c.lagTime[maxLag_];
+    const double hi = c.lagTime[maxLag_];
+    const double diffusion = 0.5 * fitLine(c.lagTime, c.msd, c.msdError, lo, hi).slope;
+    const double mobility = hasProbe() ? fitLine(c.lagTime, c.ad, c.adError, lo, hi).slope / force_
+                                       : std::numeric_limits<double>::quiet_NaN();
+    return {diffusion, mobility};
 }
 
 EinsteinEstimate EinsteinMeasurement::estimate(int species, double sampleTime, double fitFrom) const
@@ -107,6 +134,35 @@ EinsteinEstimate EinsteinMeasurement::estimate(int species, double sampleTime, d
         e.temperature = e.diffusion / e.mobility;
         e.temperatureError = std::abs(e.temperature) *
                              std::hypot(e.diffusionError / e.diffusion, e.mobilityError / e.mobility);
+    }
+    // Block errors: the same fits in each complete block; standard error of their mean, and the
+    // delta method with the block covariance for the ratio T_eff = D_z/χ_z.
+    std::vector<std::pair<double, double>> perBlock;
+    for (const auto& block : blocks_) {
+        if (block.sampleCount() < samplesPerBlock_) continue; // the unfinished last block
+        try {
+            perBlock.push_back(slopes(block, species, sampleTime, fitFrom));
+        } catch (const InputError&) {
+            // a block too short for the fit window contributes nothing
+        }
+    }
+    const auto b = static_cast<double>(perBlock.size());
+    if (perBlock.size() >= 2) {
+        double md = 0.0, mc = 0.0;
+        for (const auto& [d, chi] : perBlock) md += d / b, mc += chi / b;
+        double vd = 0.0, vc = 0.0, cdc = 0.0;
+        for (const auto& [d, chi] : perBlock) {
+            vd += (d - md) * (d - md) / (b - 1);
+            vc += (chi - mc) * (chi - mc) / (b - 1);
+            cdc += (d - md) * (chi - mc) / (b - 1);
+        }
+        e.blocks = static_cast<Index>(perBlock.size());
+        e.diffusionError = std::sqrt(vd / b);
+        if (hasProbe()) {
+            e.mobilityError = std::sqrt(vc / b);
+            const double relative = vd / (md * md) + vc / (mc * mc) - 2.0 * cdc / (md * mc);
+            e.temperatureError = std::abs(e.temperature) * std::sqrt(std::max(relative, 0.0) / b);
+        }
     }
     return e;
 }

@@ -17,9 +17,10 @@ struct EinsteinEstimate {
     double mobility = 0.0;         ///< χ_z = (1/f) d AD/dt [s/kg]; NaN without a probe force
     double mobilityError = 0.0;
     double temperature = 0.0;      ///< T_eff = D_z/χ_z [J]; NaN without a probe force
-    double temperatureError = 0.0; ///< from the relative errors of D_z and χ_z added in quadrature
+    double temperatureError = 0.0; ///< delta method with the block covariance of D_z and χ_z
     double fitFrom = 0.0;          ///< fit window [s]
     double fitTo = 0.0;
+    Index blocks = 0;              ///< independent time blocks behind the errors (0: fit errors, a lower bound)
 };
 
 /// Curves of one species against the lag time, for the parametric MSD–AD plot.
@@ -37,15 +38,18 @@ class EinsteinMeasurement {
 public:
     /// @param charge ε_i (empty: no probe force); @param force f [N]
     /// @param maxLag longest lag in samples; @param originStride samples between time origins
+    /// @param samplesPerBlock length of the independent time blocks of the error estimate
+    ///        (0: none; then the errors are the fit errors, a lower bound); should be ≥ 2 maxLag
     EinsteinMeasurement(const ParticleSystem& particles, const Eigen::VectorXd& charge, double force,
-                        Index maxLag, Index originStride);
+                        Index maxLag, Index originStride, Index samplesPerBlock = 0);
 
     /// Adds one sample of the current state (z unwrapped with the image counts).
     void add(const ParticleSystem& particles, double boxLengthZ);
 
     /// @param species kAll (−1), kSmall or kLarge; @param sampleTime time between samples [s]
     EinsteinCurves curves(int species, double sampleTime) const;
-    /// Fits the long-time slopes on lags in [fitFrom·maxLag, maxLag].
+    /// Fits the long-time slopes on lags in [fitFrom·maxLag, maxLag] of the whole run; the errors
+    /// are the spread of the same fits in each complete time block (standard error of the mean).
     EinsteinEstimate estimate(int species, double sampleTime, double fitFrom) const;
 
     bool hasProbe() const { return force_ != 0.0; }
@@ -53,7 +57,12 @@ public:
 
 private:
     struct Layout;
-    EinsteinMeasurement(Layout layout, Index nParticles, double force, Index maxLag, Index originStride);
+    EinsteinMeasurement(Layout layout, Index nParticles, double force, Index maxLag, Index originStride,
+                        Index samplesPerBlock);
+    EinsteinCurves curvesOf(const DisplacementCorrelator& correlator, int species, double sampleTime) const;
+    /// D_z and χ_z of one correlator (no errors).
+    std::pair<double, double> slopes(const DisplacementCorrelator& correlator, int species, double sampleTime,
+                                     double fitFrom) const;
 
     /// Channels per (species, charge group): indices of the power-1 and power-2 channels and the
     /// group's share of its species.
@@ -65,9 +74,13 @@ private:
         Index square;
     };
     std::vector<Group> groups_;
+    std::vector<Channel> channels_;
     DisplacementCorrelator correlator_;
+    std::vector<DisplacementCorrelator> blocks_;
     double force_;
     Index maxLag_;
+    Index originStride_;
+    Index samplesPerBlock_;
 };
 
 } // namespace core::observe
