@@ -6,6 +6,7 @@
 #include "core/observe/time_correlator.hpp"
 #include "core/probe_force.hpp"
 #include "core/simulation.hpp"
+#include "core/switch_on_response.hpp"
 
 #include "scenes.hpp"
 
@@ -166,5 +167,47 @@ TEST(EinsteinRelation, OnePerturbedRunGivesTeffEqualsTForEachSpecies)
         EXPECT_LT(std::abs(e.temperature - kTemperature), 4.0 * e.temperatureError) << "species " << species;
         EXPECT_GT(e.temperatureError / kTemperature, 0.003);
         EXPECT_LT(e.temperatureError / kTemperature, 0.05);
+    }
+}
+
+TEST(EinsteinRelation, SwitchOnResponseFollowsTheClosedFormAndTheParametricSlopeAtAllTimes)
+{
+    // Switch-on protocol on free Langevin particles: the main run is unperturbed; replicas branched
+    // from it feel f ε ẑ from the branch on. Replica and main share the noise, so the subtracted
+    // response is the deterministic (f/mγ)[t − (1 − e^{−γt})/γ], and MSD/AD = 2T/f at every t
+    // (physics.md §5.1), ballistic times included.
+    auto sim = freeParticles(51);
+    const double mass = sim.particles().mass[0];
+    const double force = 2e-10;
+    constexpr Index kLags = 100; // 10/γ
+    core::SwitchOnResponse<FrictionlessHertz> response(sim.law(), force, kLags, kLags, 4, 53);
+    core::observe::EinsteinMeasurement msd(sim.particles(), Eigen::VectorXd(), 0.0, kLags, 5);
+    for (Index s = 0; s < 5 * kLags * kStride; ++s) {
+        sim.step();
+        response.step();
+        if (s % kStride == 0) {
+            msd.add(sim.particles(), sim.box().length().z());
+            response.sample(sim);
+        }
+    }
+    ASSERT_EQ(response.completed(), 4);
+    const double sampleTime = kStride * kTimeStep;
+    const auto curves = msd.curves(core::observe::kAll, sampleTime);
+    const Eigen::VectorXd ad = response.mean(core::observe::kAll);
+    // With common noise the subtracted response is deterministic: only the O(Δt²) integration
+    // error of the drift remains (measured ≤ 7e-5 at γΔt = 0.01).
+    constexpr double kDiscretisation = 1e-3;
+    for (const double gammaT : {0.2, 1.0, 2.0, 5.0, 10.0}) {
+        const auto lag = static_cast<Index>(std::llround(gammaT / kFriction / sampleTime));
+        const double t = static_cast<double>(lag) * sampleTime;
+        const double shape = t - (1.0 - std::exp(-kFriction * t)) / kFriction;
+        const double exact = force / (mass * kFriction) * shape;
+        EXPECT_NEAR(ad[lag] / exact, 1.0, kDiscretisation) << "gamma t = " << gammaT;
+        // Parametric slope: MSD/AD = 2T/f, statistical through the MSD (±5 of its errors).
+        const double ratio = curves.msd[lag] / ad[lag] * force / (2.0 * kTemperature);
+        const double ratioError = curves.msdError[lag] / curves.msd[lag];
+        EXPECT_NEAR(ratio, 1.0, 5.0 * ratioError) << "gamma t = " << gammaT;
+        std::cout << "gamma t = " << gammaT << ": AD/exact = " << ad[lag] / exact << ", MSD f/(2 T AD) = " << ratio
+                  << " +- " << ratioError << "\n";
     }
 }
