@@ -14,9 +14,11 @@
 #include "core/io/lammps_data.hpp"
 #include "core/observe/block_average.hpp"
 #include "core/observe/einstein.hpp"
+#include "core/observe/linear_fit.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/simulation.hpp"
+#include "core/switch_on_response.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -264,6 +266,7 @@ private:
         // The Einstein measurement (MSD, and with a probe force AD, χ_z and T_eff) samples at every
         // observation; a run that asks for none carries no charges and no correlator.
         std::optional<observe::EinsteinMeasurement> einstein;
+        std::optional<SwitchOnResponse<Law>> switchOn;
         const double sampleTime = static_cast<double>(every) * sim.timeStep();
         if (config_.measuresMsd()) {
             Eigen::VectorXd charge;
@@ -280,6 +283,12 @@ private:
             const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
             einstein.emplace(sim.particles(), charge, config_.probeForce, lags, std::max<Index>(1, lags / 20),
                              samplesPerBlock);
+            if (config_.switchOnForce > 0.0) {
+                // Realisations spread evenly over the run, each `lags` samples long.
+                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config_.switchOnRealisations);
+                switchOn.emplace(law_, config_.switchOnForce, lags, spacing, config_.switchOnRealisations,
+                                 config_.chargeSeed);
+            }
         }
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
@@ -303,12 +312,14 @@ private:
         for (Index s = first; s <= steps; ++s) {
             const bool observe = s % every == 0;
             const auto& summary = sim.step(observe);
+            if (switchOn) switchOn->step();
             if (sim.box().strain() >= nextSnapshot - 1e-12 * snapshotEvery || s == steps) {
                 writer_->writeSnapshot(sim.stepCount(), sim.time(), sim.particles(), sim.box(), rate);
                 nextSnapshot += snapshotEvery;
             }
             if (!observe) continue;
             if (einstein) einstein->add(sim.particles(), sim.box().length().z());
+            if (switchOn) switchOn->sample(sim);
             recordPrefix(s, steps, every, sim, einstein ? &*einstein : nullptr, sampleTime, shearStart);
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
@@ -349,7 +360,49 @@ private:
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - shearStart).count();
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
         if (einstein) summariseEinstein(*einstein, sampleTime, rate, blocks[0].estimate().mean);
+        if (switchOn && einstein) summariseSwitchOn(*switchOn, *einstein, sampleTime);
         errorAgainstRunTime(*series[1]);
+    }
+
+    /// χ_z and T_eff of the switch-on protocol: AD(t) from the replicas against the MSD of the
+    /// unperturbed run, both fitted on the same window; written beside the Einstein results.
+    void summariseSwitchOn(const core::SwitchOnResponse<Law>& r, const core::observe::EinsteinMeasurement& e,
+                           double sampleTime)
+    {
+        using namespace core;
+        const char* names[] = {"all", "large", "small"};
+        const int species[] = {observe::kAll, kLarge, kSmall};
+        std::cout << "switch-on protocol (" << r.completed() << " realisations, f = " << r.force() << " N):\n";
+        if (r.completed() < 2) {
+            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
+            return;
+        }
+        for (int k = 0; k < 3; ++k) {
+            const auto c = e.curves(species[k], sampleTime);
+            const Eigen::VectorXd ad = r.mean(species[k]);
+            const Eigen::VectorXd adErr = r.standardError(species[k]);
+            const double lo = config_.fitFrom * c.lagTime[c.lagTime.size() - 1];
+            const double hi = c.lagTime[c.lagTime.size() - 1];
+            const auto fitAd = observe::fitLine(c.lagTime, ad, adErr, lo, hi);
+            const auto est = e.estimate(species[k], sampleTime, config_.fitFrom);
+            const double chi = fitAd.slope / r.force();
+            const double chiErr = fitAd.slopeError / r.force();
+            const double teff = est.diffusion / chi;
+            const double teffErr = std::abs(teff) * std::hypot(est.diffusionError / est.diffusion, chiErr / chi);
+            writeResult(*file_, std::string(names[k]) + "/chi_z_switch_on", chi, chiErr, "s kg-1",
+                        "mobility from the switch-on response (error from realisations, fit)");
+            writeResult(*file_, std::string(names[k]) + "/T_eff_switch_on", teff, teffErr, "J",
+                        "D_z of the unperturbed run over the switch-on mobility");
+            const std::string curves = std::string("/curves/") + names[k];
+            const io::Shape shape{static_cast<Index>(ad.size())};
+            file_->writeDataset(curves + "/ad_z_switch_on", std::span<const double>(ad.data(), static_cast<std::size_t>(ad.size())),
+                                shape, "m", "switch-on average displacement <eps dz>, force on at lag 0");
+            file_->writeDataset(curves + "/ad_z_switch_on_err", std::span<const double>(adErr.data(), static_cast<std::size_t>(adErr.size())),
+                                shape, "m", "standard error over realisations");
+            std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "chi_z = " << std::setprecision(4)
+                      << chi << " +- " << std::setprecision(2) << chiErr << " s/kg  T_eff = " << std::setprecision(4) << teff
+                      << " +- " << std::setprecision(2) << teffErr << " J\n";
+        }
     }
 
     /// One row of the error-against-run-time table: the Einstein estimates on a prefix of the run.

@@ -61,6 +61,8 @@ const std::vector<Key>& keyTable()
         {"measure.max-lag", "s", ">= 0 (0: a sixteenth of the run)"},
         {"measure.fit-from", "", "0 <= fraction < 1"},
         {"measure.charge-seed", "", "any unsigned integer"},
+        {"measure.switch-on-force", "N", ">= 0 (0: none); not together with measure.probe-force"},
+        {"measure.switch-on-realisations", "", ">= 2"},
         {"neighbor.skin", "m", "> 0"},
         {"output.samples", "", ">= 10"},
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
@@ -131,6 +133,8 @@ po::options_description describe(ShearMdConfig& c)
     key("measure.max-lag", &c.maxLag, "longest lag of the MSD and AD");
     key("measure.fit-from", &c.fitFrom, "start of the slope-fit window, as a fraction of max-lag");
     key("measure.charge-seed", &c.chargeSeed, "seed of the probe charges");
+    key("measure.switch-on-force", &c.switchOnForce, "force of the switch-on protocol, on replicas of the unperturbed run");
+    key("measure.switch-on-realisations", &c.switchOnRealisations, "number of switch-on realisations");
     key("neighbor.skin", &c.skin, "Verlet-list skin");
     key("output.samples", &c.samples, "observations during the shear");
     key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
@@ -207,7 +211,11 @@ void validate(const ShearMdConfig& c)
     require(c.probeForce >= 0.0 && std::isfinite(c.probeForce), "measure.probe-force", c.probeForce);
     require(c.maxLag >= 0.0 && std::isfinite(c.maxLag), "measure.max-lag", c.maxLag);
     require(c.fitFrom >= 0.0 && c.fitFrom < 1.0, "measure.fit-from", c.fitFrom);
-    if (c.resume && (c.msdFlag == 1 || c.probeForce > 0.0))
+    require(c.switchOnForce >= 0.0 && std::isfinite(c.switchOnForce), "measure.switch-on-force", c.switchOnForce);
+    require(c.switchOnRealisations >= 2, "measure.switch-on-realisations", c.switchOnRealisations);
+    if (c.switchOnForce > 0.0 && c.probeForce > 0.0)
+        throw core::InputError("measure.switch-on-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
+    if (c.resume && c.measuresMsd())
         throw core::InputError("--resume with measure.msd or measure.probe-force: the correlators are not "
                                "checkpointed yet; rerun the measurement from the start");
     require(c.shearRate >= 0.0 && std::isfinite(c.shearRate), "shear.rate", c.shearRate);

@@ -50,5 +50,10 @@ done
 h5dump -d /results/all/T_eff einstein.h5 | grep -qiE 'nan|inf' && fail "T_eff is not finite"
 grep -q "T_eff" einstein.log || fail "no T_eff in the summary"
 h5dump -H -d /results/all/T_eff shear.h5 > /dev/null 2>&1 && fail "a run without the probe wrote T_eff"
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --measure.switch-on-force 1e-3 \
+    --measure.switch-on-realisations 3 --out switchon.h5 > switchon.log || fail "switch-on run failed"
+for d in /results/all/T_eff_switch_on /results/large/chi_z_switch_on /curves/small/ad_z_switch_on_err; do
+    h5dump -d "$d" switchon.h5 > /dev/null 2>&1 || fail "missing $d"
+done
 echo "stages test: prepare -> file -> shear identical to one run; layout and units checked ($datasets datasets)"
 echo "1 passed, 0 failed"
