@@ -8,6 +8,7 @@ add_library(core STATIC
   src/observe/herschel_bulkley.cpp
   src/observe/linear_response.cpp
   src/observe/einstein.cpp
+  src/observe/self_scattering.cpp
   src/random/random_stream.cpp
   src/contact/material.cpp
   src/neighbor/neighbor_list.cpp

@@ -2,6 +2,7 @@
 /// Equilibrium Einstein relation for free Langevin particles: MSD and AD in closed form, T_eff = T.
 #include "core/observe/einstein.hpp"
 #include "core/observe/linear_fit.hpp"
+#include "core/observe/self_scattering.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/observe/time_correlator.hpp"
 #include "core/probe_force.hpp"
@@ -210,4 +211,51 @@ TEST(EinsteinRelation, SwitchOnResponseFollowsTheClosedFormAndTheParametricSlope
         std::cout << "gamma t = " << gammaT << ": AD/exact = " << ad[lag] / exact << ", MSD f/(2 T AD) = " << ratio
                   << " +- " << ratioError << "\n";
     }
+}
+
+TEST(IsfRelation, FreeLangevinParticlesGiveTwoTChiEqualsOneMinusFs)
+{
+    // ISF route (physics.md §5.2): δU = −(f/k) Σ ε cos(kz), k = 2πn/L_z commensurate. In
+    // equilibrium 2T χ_k(t) = 1 − F_s(k, t) at every t, and for free particles F_s is the
+    // Gaussian exp(−k² MSD/2).
+    auto sim = freeParticles(61);
+    const double lz = sim.box().length().z();
+    const int n = 5; // k²·MSD/2 ≈ 1 at the longest lag
+    const double k = core::observe::commensurateWavenumber(n, lz);
+    const double force = 1e-2 * k * kTemperature; // h = f/k = 0.01 T: linear
+    constexpr Index kLags = 100;
+    core::SwitchOnResponse<FrictionlessHertz> response(sim.law(), force, kLags, kLags, 4, 63, k);
+    core::observe::SelfScattering fs(k, kLags, 5);
+    core::observe::EinsteinMeasurement msd(sim.particles(), Eigen::VectorXd(), 0.0, kLags, 5);
+    for (Index s = 0; s < 5 * kLags * kStride; ++s) {
+        sim.step();
+        response.step();
+        if (s % kStride == 0) {
+            const auto& ps = sim.particles();
+            fs.add(ps.position.row(2).transpose() + lz * ps.image.row(2).transpose().cast<double>());
+            msd.add(ps, lz);
+            response.sample(sim);
+        }
+    }
+    ASSERT_EQ(response.completed(), 4);
+    const Eigen::VectorXd fsMean = fs.mean();
+    const Eigen::VectorXd chi = (k / force) * response.mean(core::observe::kAll);
+    const Eigen::VectorXd chiErr = (k / force) * response.standardError(core::observe::kAll);
+    const auto curves = msd.curves(core::observe::kAll, kStride * kTimeStep);
+    for (const Index lag : {Index{5}, Index{20}, Index{50}, Index{100}}) {
+        const double gaussian = std::exp(-0.5 * k * k * curves.msd[lag]);
+        const double lhs = 2.0 * kTemperature * chi[lag];
+        std::cout << "lag " << lag << ": F_s = " << fsMean[lag] << " (Gaussian " << gaussian << "), 2T chi_k = " << lhs
+                  << " +- " << 2.0 * kTemperature * chiErr[lag] << ", 1 - F_s = " << 1.0 - fsMean[lag] << "\n";
+        // F_s from ~200 origins of 1000 particles: statistical to ~1e-2; the Gaussian form is exact.
+        constexpr double kFsTolerance = 0.02;
+        EXPECT_NEAR(fsMean[lag], gaussian, kFsTolerance) << "lag " << lag;
+        // 2Tχ_k = 1 − F_s: χ_k from 4 common-noise realisations (small spread) against F_s of the
+        // main run; the tolerance is the F_s statistics plus 4 errors of χ_k and the O(h) = 1% of
+        // the non-linear response.
+        EXPECT_NEAR(lhs, 1.0 - fsMean[lag], kFsTolerance + 4.0 * 2.0 * kTemperature * chiErr[lag] + 0.01 * (1.0 - fsMean[lag]))
+            << "lag " << lag;
+    }
+    // The decay must be substantial for the test to mean anything.
+    EXPECT_LT(fsMean[kLags], 0.6);
 }

@@ -20,13 +20,19 @@ namespace core {
 /// method of non-equilibrium MD) and leaves the response, exactly linear in f for small f.
 /// Unlike the permanent force of the paper, this AD(t) pairs with the MSD of the unperturbed run at
 /// every t: in equilibrium AD = f MSD/(2T) at all times, including the ballistic ones.
+///
+/// With a wavenumber k > 0 the replicas feel the ISF force −f ε sin(kz) ẑ instead, and the
+/// recorded response is ⟨ε (cos kz_replica − cos kz_main)⟩; χ_k = (k/f)·mean() (physics.md §5.2),
+/// which in equilibrium equals (1 − F_s(k, t))/(2T).
 template <class Law>
 class SwitchOnResponse {
 public:
     /// @param force f [N]; @param lags samples per realisation; @param spacing samples between
     /// origins; @param realisations total number; @param seed of the charges (one draw per realisation)
-    SwitchOnResponse(const Law& law, double force, Index lags, Index spacing, Index realisations, std::uint64_t seed)
-        : law_(law), force_(force), lags_(lags), spacing_(spacing), realisations_(realisations), seed_(seed)
+    SwitchOnResponse(const Law& law, double force, Index lags, Index spacing, Index realisations, std::uint64_t seed,
+                     double wavenumber = 0.0)
+        : law_(law), force_(force), lags_(lags), spacing_(spacing), realisations_(realisations), seed_(seed),
+          wavenumber_(wavenumber)
     {
         sum_.assign(3, Eigen::VectorXd::Zero(lags + 1)); // slots: all, small, large
         sumSquares_.assign(3, Eigen::VectorXd::Zero(lags + 1));
@@ -92,7 +98,7 @@ private:
         Replica r{Simulation<Law>::fromState(main.state(), law_), balancedCharges(main.particles().species, seed_ + static_cast<std::uint64_t>(started_)),
                   Eigen::VectorXd(), Eigen::VectorXd(), {}, 0};
         r.sim.setThreads(main.threads());
-        r.sim.setProbeForce(ProbeForce{force_, r.charge});
+        r.sim.setProbeForce(ProbeForce{force_, r.charge, wavenumber_});
         // The forces of the branched state were evaluated without the probe; add it, so that the
         // first half-kick already feels it (re-evaluating would also advance contact springs).
         r.sim.probeForce()->apply(r.sim.particles());
@@ -105,7 +111,11 @@ private:
 
     void record(Replica& r, const Simulation<Law>& main)
     {
-        const Eigen::VectorXd difference = (unwrappedZ(r.sim) - r.zReplica0) - (unwrappedZ(main) - r.zMain0);
+        const Eigen::VectorXd difference =
+            wavenumber_ == 0.0
+                ? Eigen::VectorXd((unwrappedZ(r.sim) - r.zReplica0) - (unwrappedZ(main) - r.zMain0))
+                : Eigen::VectorXd((wavenumber_ * r.sim.particles().position.row(2)).array().cos().matrix().transpose() -
+                                  (wavenumber_ * main.particles().position.row(2)).array().cos().matrix().transpose());
         const auto& species = main.particles().species;
         for (const int s : {observe::kAll, kSmall, kLarge}) {
             double sum = 0.0;
@@ -135,6 +145,7 @@ private:
     Index spacing_;
     Index realisations_;
     std::uint64_t seed_;
+    double wavenumber_;
     Index samples_ = 0;
     Index started_ = 0;
     Index completed_ = 0;
