@@ -15,6 +15,7 @@
 #include "core/observe/block_average.hpp"
 #include "core/observe/einstein.hpp"
 #include "core/observe/linear_fit.hpp"
+#include "core/observe/self_scattering.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/simulation.hpp"
@@ -267,6 +268,8 @@ private:
         // observation; a run that asks for none carries no charges and no correlator.
         std::optional<observe::EinsteinMeasurement> einstein;
         std::optional<SwitchOnResponse<Law>> switchOn;
+        std::optional<observe::SelfScattering> scattering;
+        std::optional<SwitchOnResponse<Law>> isfResponse;
         const double sampleTime = static_cast<double>(every) * sim.timeStep();
         if (config_.measuresMsd()) {
             Eigen::VectorXd charge;
@@ -288,6 +291,23 @@ private:
                 const Index spacing = std::max<Index>(1, (totalSamples - lags) / config_.switchOnRealisations);
                 switchOn.emplace(law_, config_.switchOnForce, lags, spacing, config_.switchOnRealisations,
                                  config_.chargeSeed);
+            }
+            if (config_.isfForce > 0.0) {
+                // k = 2πn/L_z, commensurate; n at the S(k) peak of the starting state unless given
+                // (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
+                const double lz = sim.box().length().z();
+                int n = config_.isfMode;
+                if (n == 0) {
+                    const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
+                    const int nMax = static_cast<int>(std::ceil(lz / (config_.packing.sizeRatio * config_.packing.largeRadius)));
+                    n = observe::structureFactorPeak(z, lz, nMax);
+                }
+                isfN_ = n;
+                const double k = observe::commensurateWavenumber(n, lz);
+                scattering.emplace(k, lags, std::max<Index>(1, lags / 20));
+                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config_.isfRealisations);
+                isfResponse.emplace(law_, config_.isfForce, lags, spacing, config_.isfRealisations,
+                                    config_.chargeSeed + 1000003, k);
             }
         }
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
@@ -313,6 +333,7 @@ private:
             const bool observe = s % every == 0;
             const auto& summary = sim.step(observe);
             if (switchOn) switchOn->step();
+            if (isfResponse) isfResponse->step();
             if (sim.box().strain() >= nextSnapshot - 1e-12 * snapshotEvery || s == steps) {
                 writer_->writeSnapshot(sim.stepCount(), sim.time(), sim.particles(), sim.box(), rate);
                 nextSnapshot += snapshotEvery;
@@ -320,6 +341,11 @@ private:
             if (!observe) continue;
             if (einstein) einstein->add(sim.particles(), sim.box().length().z());
             if (switchOn) switchOn->sample(sim);
+            if (isfResponse) {
+                const auto& ps = sim.particles();
+                scattering->add(ps.position.row(2).transpose() + sim.box().length().z() * ps.image.row(2).transpose().template cast<double>());
+                isfResponse->sample(sim);
+            }
             recordPrefix(s, steps, every, sim, einstein ? &*einstein : nullptr, sampleTime, shearStart);
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
@@ -361,6 +387,7 @@ private:
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
         if (einstein) summariseEinstein(*einstein, sampleTime, rate, blocks[0].estimate().mean);
         if (switchOn && einstein) summariseSwitchOn(*switchOn, *einstein, sampleTime);
+        if (isfResponse && einstein) summariseIsf(*isfResponse, *scattering, *einstein, sampleTime);
         errorAgainstRunTime(*series[1]);
     }
 
@@ -403,6 +430,54 @@ private:
                       << chi << " +- " << std::setprecision(2) << chiErr << " s/kg  T_eff = " << std::setprecision(4) << teff
                       << " +- " << std::setprecision(2) << teffErr << " J\n";
         }
+    }
+
+    /// The ISF route (physics.md §5.2): F_s(k, t) of the unperturbed run, χ_k = (k/f_k)·response of
+    /// the replicas, and T_eff from the parametric slope dχ_k/dF_s = −1/(2T_eff) on the late-time
+    /// branch (lags in the fit window), beside the Einstein T_eff.
+    void summariseIsf(const core::SwitchOnResponse<Law>& r, const core::observe::SelfScattering& fs,
+                      const core::observe::EinsteinMeasurement& e, double sampleTime)
+    {
+        using namespace core;
+        const double k = fs.wavenumber();
+        std::cout << "ISF route (k = 2 pi " << isfN_ << "/L_z = " << std::setprecision(4) << k << " 1/m, k d_L = "
+                  << k * 2.0 * config_.packing.largeRadius << ", f_k = " << r.force() << " N, " << r.completed()
+                  << " realisations):\n";
+        if (r.completed() < 2) {
+            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
+            return;
+        }
+        const Eigen::VectorXd f = fs.mean();
+        const Eigen::VectorXd chi = (k / r.force()) * r.mean(observe::kAll);
+        const Eigen::VectorXd chiErr = (k / r.force()) * r.standardError(observe::kAll);
+        const auto lagTime = e.curves(observe::kAll, sampleTime).lagTime;
+        const Index last = lagTime.size() - 1;
+        const auto first = static_cast<Index>(std::floor(config_.fitFrom * static_cast<double>(last)));
+        const Index count = last - first + 1;
+        const Eigen::VectorXd x = f.segment(first, count);
+        const Eigen::VectorXd y = chi.segment(first, count);
+        const Eigen::VectorXd sy = chiErr.segment(first, count);
+        double teff = std::numeric_limits<double>::quiet_NaN();
+        double teffErr = teff;
+        try {
+            const auto fit = observe::fitLine(x, y, sy, x.minCoeff(), x.maxCoeff());
+            teff = -0.5 / fit.slope;
+            teffErr = std::abs(teff) * fit.slopeError / std::abs(fit.slope);
+        } catch (const InputError&) {
+            // too few points on the late branch
+        }
+        std::cout << "  T_eff (ISF, parametric slope) = " << std::setprecision(4) << teff << " +- " << std::setprecision(2)
+                  << teffErr << " J   (F_s(k, t_max) = " << std::setprecision(3) << f[last] << ")\n";
+        writeResult(*file_, "all/T_eff_isf", teff, teffErr, "J", "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
+        const io::Shape shape{static_cast<Index>(f.size())};
+        file_->writeDataset("/curves/all/fs_k", std::span<const double>(f.data(), static_cast<std::size_t>(f.size())), shape, "1",
+                            "self-intermediate scattering function F_s(k, t) along z");
+        file_->writeDataset("/curves/all/chi_k", std::span<const double>(chi.data(), static_cast<std::size_t>(chi.size())), shape,
+                            "J-1", "ISF response chi_k(t) per unit energy amplitude f_k/k");
+        file_->writeDataset("/curves/all/chi_k_err", std::span<const double>(chiErr.data(), static_cast<std::size_t>(chiErr.size())),
+                            shape, "J-1", "standard error over realisations");
+        file_->setAttribute("/curves/all/fs_k", "wavenumber", k);
+        file_->setAttribute("/curves/all/fs_k", "n", static_cast<std::int64_t>(isfN_));
     }
 
     /// One row of the error-against-run-time table: the Einstein estimates on a prefix of the run.
@@ -616,6 +691,7 @@ private:
     static constexpr double kPrefixFractions[kPrefixCount] = {0.0625, 0.125, 0.25, 0.5, 1.0};
     std::vector<Prefix> prefixes_;
     double shearStartTime_ = 0.0; ///< simulated time at which the shear stage began [s]
+    int isfN_ = 0;                ///< n of the ISF wavenumber actually used
 };
 
 /// The whole run for one compiled contact law.

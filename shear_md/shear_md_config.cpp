@@ -63,6 +63,9 @@ const std::vector<Key>& keyTable()
         {"measure.charge-seed", "", "any unsigned integer"},
         {"measure.switch-on-force", "N", ">= 0 (0: none); not together with measure.probe-force"},
         {"measure.switch-on-realisations", "", ">= 2"},
+        {"measure.isf-force", "N", ">= 0 (0: none); not together with measure.probe-force"},
+        {"measure.isf-n", "", ">= 0 (0: the peak of S(k_z) over commensurate k)"},
+        {"measure.isf-realisations", "", ">= 2"},
         {"neighbor.skin", "m", "> 0"},
         {"output.samples", "", ">= 10"},
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
@@ -135,6 +138,9 @@ po::options_description describe(ShearMdConfig& c)
     key("measure.charge-seed", &c.chargeSeed, "seed of the probe charges");
     key("measure.switch-on-force", &c.switchOnForce, "force of the switch-on protocol, on replicas of the unperturbed run");
     key("measure.switch-on-realisations", &c.switchOnRealisations, "number of switch-on realisations");
+    key("measure.isf-force", &c.isfForce, "force amplitude f_k of the ISF perturbation -f_k eps sin(k z)");
+    key("measure.isf-n", &c.isfMode, "wave number index n of k = 2 pi n / L_z");
+    key("measure.isf-realisations", &c.isfRealisations, "number of ISF switch-on realisations");
     key("neighbor.skin", &c.skin, "Verlet-list skin");
     key("output.samples", &c.samples, "observations during the shear");
     key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
@@ -213,6 +219,11 @@ void validate(const ShearMdConfig& c)
     require(c.fitFrom >= 0.0 && c.fitFrom < 1.0, "measure.fit-from", c.fitFrom);
     require(c.switchOnForce >= 0.0 && std::isfinite(c.switchOnForce), "measure.switch-on-force", c.switchOnForce);
     require(c.switchOnRealisations >= 2, "measure.switch-on-realisations", c.switchOnRealisations);
+    require(c.isfForce >= 0.0 && std::isfinite(c.isfForce), "measure.isf-force", c.isfForce);
+    require(c.isfMode >= 0, "measure.isf-n", c.isfMode);
+    require(c.isfRealisations >= 2, "measure.isf-realisations", c.isfRealisations);
+    if (c.isfForce > 0.0 && c.probeForce > 0.0)
+        throw core::InputError("measure.isf-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
     if (c.switchOnForce > 0.0 && c.probeForce > 0.0)
         throw core::InputError("measure.switch-on-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
     if (c.resume && c.measuresMsd())

@@ -48,12 +48,15 @@ struct ShearMdConfig {
     std::uint64_t chargeSeed = 1; ///< measure.charge-seed
     double switchOnForce = 0.0;   ///< measure.switch-on-force f [N]: replicas with the force switched on (0 = none)
     int switchOnRealisations = 20; ///< measure.switch-on-realisations
+    double isfForce = 0.0;        ///< measure.isf-force f_k [N]: ISF route, force −f_k ε sin(kz) on replicas (0 = none)
+    int isfMode = 0;              ///< measure.isf-n: k = 2πn/L_z (0 = the S(k) peak)
+    int isfRealisations = 20;     ///< measure.isf-realisations
     int samples = 200;            ///< output.samples: observations during the shear
     double snapshotStrain = 0.0;  ///< output.snapshot-strain: strain between snapshots (0 = first and last only)
     std::string xyz;              ///< output.xyz: extended-XYZ file of the final state (optional)
     std::string lammps;           ///< output.lammps: LAMMPS data file of the final state (optional)
 
-    bool measuresMsd() const { return msdFlag == 1 || probeForce > 0.0 || switchOnForce > 0.0; }
+    bool measuresMsd() const { return msdFlag == 1 || probeForce > 0.0 || switchOnForce > 0.0 || isfForce > 0.0; }
     bool prepareStage() const { return stages.find("prepare") != std::string::npos; }
     bool shearStage() const { return stages.find("shear") != std::string::npos; }
 };

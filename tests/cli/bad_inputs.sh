@@ -76,6 +76,7 @@ check shear-without-packing  "packing.from"          "${base[@]}" "${n50[@]}" --
 check threads-zero           "run.threads"           "${base[@]}" "${n50[@]}" --run.threads 0 --out out.h5
 check skin-zero              "neighbor.skin"         "${base[@]}" "${n50[@]}" --neighbor.skin 0 --out out.h5
 check switch-on-with-probe  "measure.switch-on-force" "${base[@]}" "${n50[@]}" --measure.switch-on-force 1e-3 --measure.probe-force 1e-3 --out out.h5
+check isf-with-probe        "measure.isf-force"     "${base[@]}" "${n50[@]}" --measure.isf-force 1e-3 --measure.probe-force 1e-3 --out out.h5
 check few-samples            "output.samples"        "${base[@]}" "${n50[@]}" --output.samples 3 --out out.h5
 
 echo "$passed passed, $failed failed"

@@ -55,5 +55,11 @@ h5dump -H -d /results/all/T_eff shear.h5 > /dev/null 2>&1 && fail "a run without
 for d in /results/all/T_eff_switch_on /results/large/chi_z_switch_on /curves/small/ad_z_switch_on_err; do
     h5dump -d "$d" switchon.h5 > /dev/null 2>&1 || fail "missing $d"
 done
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --measure.isf-force 1e-5 \
+    --measure.isf-realisations 3 --out isf.h5 > isf.log || fail "ISF run failed"
+for d in /results/all/T_eff_isf /curves/all/fs_k /curves/all/chi_k_err; do
+    h5dump -d "$d" isf.h5 > /dev/null 2>&1 || fail "missing $d"
+done
+h5dump -a /curves/all/fs_k/n isf.h5 > /dev/null 2>&1 || fail "the ISF wavenumber index is not recorded"
 echo "stages test: prepare -> file -> shear identical to one run; layout and units checked ($datasets datasets)"
 echo "1 passed, 0 failed"
