@@ -3,7 +3,9 @@
 /// checkpoints, for one compiled contact law.
 #pragma once
 
+#include "fdr_measurements.hpp"
 #include "progress_line.hpp"
+#include "results.hpp"
 #include "shear_md_config.hpp"
 
 #include "core/integrate/time_step.hpp"
@@ -57,15 +59,6 @@ inline void printState(const char* label, const core::prepare::PackingState& s, 
               << s.rattlers << " rattlers)  E_el = " << s.elasticEnergy << " J  max overlap = "
               << s.maxRelativeOverlap << " (R_i+R_j)" << (s.converged ? "" : "  [relaxation not converged]")
               << "\n";
-}
-
-/// Writes a scalar result with its unit and standard error (results contract of the README).
-inline void writeResult(core::io::H5File& file, const std::string& name, double value, double error,
-                        const std::string& unit, const std::string& description)
-{
-    file.writeDataset("/results/" + name, std::span<const double>(&value, 1), {}, unit, description);
-    file.writeDataset("/results/" + name + "_err", std::span<const double>(&error, 1), {}, unit,
-                      "standard error of " + name + " from block averages");
 }
 
 template <class Law>
@@ -264,52 +257,9 @@ private:
             steps = static_cast<Index>(std::ceil(duration / sim.timeStep()));
             every = std::max<Index>(1, steps / config_.samples);
         }
-        // The Einstein measurement (MSD, and with a probe force AD, χ_z and T_eff) samples at every
-        // observation; a run that asks for none carries no charges and no correlator.
-        std::optional<observe::EinsteinMeasurement> einstein;
-        std::optional<SwitchOnResponse<Law>> switchOn;
-        std::optional<observe::SelfScattering> scattering;
-        std::optional<SwitchOnResponse<Law>> isfResponse;
-        const double sampleTime = static_cast<double>(every) * sim.timeStep();
-        if (config_.measuresMsd()) {
-            Eigen::VectorXd charge;
-            if (config_.probeForce > 0.0) {
-                charge = balancedCharges(sim.particles().species, config_.chargeSeed);
-                sim.setProbeForce(ProbeForce{config_.probeForce, charge});
-            }
-            const double runTime = static_cast<double>(steps) * sim.timeStep();
-            const double lagTime = config_.maxLag > 0.0 ? config_.maxLag : runTime / 16.0;
-            const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime)));
-            // Up to 8 independent time blocks of at least two longest lags carry the errors.
-            const Index totalSamples = steps / every;
-            const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
-            const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
-            einstein.emplace(sim.particles(), charge, config_.probeForce, lags, std::max<Index>(1, lags / 20),
-                             samplesPerBlock);
-            if (config_.switchOnForce > 0.0) {
-                // Realisations spread evenly over the run, each `lags` samples long.
-                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config_.switchOnRealisations);
-                switchOn.emplace(law_, config_.switchOnForce, lags, spacing, config_.switchOnRealisations,
-                                 config_.chargeSeed);
-            }
-            if (config_.isfForce > 0.0) {
-                // k = 2πn/L_z, commensurate; n at the S(k) peak of the starting state unless given
-                // (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
-                const double lz = sim.box().length().z();
-                int n = config_.isfMode;
-                if (n == 0) {
-                    const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
-                    const int nMax = static_cast<int>(std::ceil(lz / (config_.packing.sizeRatio * config_.packing.largeRadius)));
-                    n = observe::structureFactorPeak(z, lz, nMax);
-                }
-                isfN_ = n;
-                const double k = observe::commensurateWavenumber(n, lz);
-                scattering.emplace(k, lags, std::max<Index>(1, lags / 20));
-                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config_.isfRealisations);
-                isfResponse.emplace(law_, config_.isfForce, lags, spacing, config_.isfRealisations,
-                                    config_.chargeSeed + 1000003, k);
-            }
-        }
+        // What the scene asks to measure along z (nothing: no charges, no correlators, no replicas).
+        FdrMeasurements<Law> fdr(config_, law_, sim, steps, every);
+        const double sampleTime = fdr.sampleTime();
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
         for (int k = 0; k < ShearObservables::kCount; ++k)
@@ -332,21 +282,14 @@ private:
         for (Index s = first; s <= steps; ++s) {
             const bool observe = s % every == 0;
             const auto& summary = sim.step(observe);
-            if (switchOn) switchOn->step();
-            if (isfResponse) isfResponse->step();
+            fdr.step();
             if (sim.box().strain() >= nextSnapshot - 1e-12 * snapshotEvery || s == steps) {
                 writer_->writeSnapshot(sim.stepCount(), sim.time(), sim.particles(), sim.box(), rate);
                 nextSnapshot += snapshotEvery;
             }
             if (!observe) continue;
-            if (einstein) einstein->add(sim.particles(), sim.box().length().z());
-            if (switchOn) switchOn->sample(sim);
-            if (isfResponse) {
-                const auto& ps = sim.particles();
-                scattering->add(ps.position.row(2).transpose() + sim.box().length().z() * ps.image.row(2).transpose().template cast<double>());
-                isfResponse->sample(sim);
-            }
-            recordPrefix(s, steps, every, sim, einstein ? &*einstein : nullptr, sampleTime, shearStart);
+            fdr.sample(sim);
+            recordPrefix(s, steps, every, sim, fdr.einstein(), sampleTime, shearStart);
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
                 p.contactPressure(),
@@ -385,99 +328,8 @@ private:
         progress_.done();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - shearStart).count();
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
-        if (einstein) summariseEinstein(*einstein, sampleTime, rate, blocks[0].estimate().mean);
-        if (switchOn && einstein) summariseSwitchOn(*switchOn, *einstein, sampleTime);
-        if (isfResponse && einstein) summariseIsf(*isfResponse, *scattering, *einstein, sampleTime);
+        fdr.report(*file_, rate, blocks[0].estimate().mean);
         errorAgainstRunTime(*series[1]);
-    }
-
-    /// χ_z and T_eff of the switch-on protocol: AD(t) from the replicas against the MSD of the
-    /// unperturbed run, both fitted on the same window; written beside the Einstein results.
-    void summariseSwitchOn(const core::SwitchOnResponse<Law>& r, const core::observe::EinsteinMeasurement& e,
-                           double sampleTime)
-    {
-        using namespace core;
-        const char* names[] = {"all", "large", "small"};
-        const int species[] = {observe::kAll, kLarge, kSmall};
-        std::cout << "switch-on protocol (" << r.completed() << " realisations, f = " << r.force() << " N):\n";
-        if (r.completed() < 2) {
-            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
-            return;
-        }
-        for (int k = 0; k < 3; ++k) {
-            const auto c = e.curves(species[k], sampleTime);
-            const Eigen::VectorXd ad = r.mean(species[k]);
-            const Eigen::VectorXd adErr = r.standardError(species[k]);
-            const double lo = config_.fitFrom * c.lagTime[c.lagTime.size() - 1];
-            const double hi = c.lagTime[c.lagTime.size() - 1];
-            const auto fitAd = observe::fitLine(c.lagTime, ad, adErr, lo, hi);
-            const auto est = e.estimate(species[k], sampleTime, config_.fitFrom);
-            const double chi = fitAd.slope / r.force();
-            const double chiErr = fitAd.slopeError / r.force();
-            const double teff = est.diffusion / chi;
-            const double teffErr = std::abs(teff) * std::hypot(est.diffusionError / est.diffusion, chiErr / chi);
-            writeResult(*file_, std::string(names[k]) + "/chi_z_switch_on", chi, chiErr, "s kg-1",
-                        "mobility from the switch-on response (error from realisations, fit)");
-            writeResult(*file_, std::string(names[k]) + "/T_eff_switch_on", teff, teffErr, "J",
-                        "D_z of the unperturbed run over the switch-on mobility");
-            const std::string curves = std::string("/curves/") + names[k];
-            const io::Shape shape{static_cast<Index>(ad.size())};
-            file_->writeDataset(curves + "/ad_z_switch_on", std::span<const double>(ad.data(), static_cast<std::size_t>(ad.size())),
-                                shape, "m", "switch-on average displacement <eps dz>, force on at lag 0");
-            file_->writeDataset(curves + "/ad_z_switch_on_err", std::span<const double>(adErr.data(), static_cast<std::size_t>(adErr.size())),
-                                shape, "m", "standard error over realisations");
-            std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "chi_z = " << std::setprecision(4)
-                      << chi << " +- " << std::setprecision(2) << chiErr << " s/kg  T_eff = " << std::setprecision(4) << teff
-                      << " +- " << std::setprecision(2) << teffErr << " J\n";
-        }
-    }
-
-    /// The ISF route (physics.md §5.2): F_s(k, t) of the unperturbed run, χ_k = (k/f_k)·response of
-    /// the replicas, and T_eff from the parametric slope dχ_k/dF_s = −1/(2T_eff) on the late-time
-    /// branch (lags in the fit window), beside the Einstein T_eff.
-    void summariseIsf(const core::SwitchOnResponse<Law>& r, const core::observe::SelfScattering& fs,
-                      const core::observe::EinsteinMeasurement& e, double sampleTime)
-    {
-        using namespace core;
-        const double k = fs.wavenumber();
-        std::cout << "ISF route (k = 2 pi " << isfN_ << "/L_z = " << std::setprecision(4) << k << " 1/m, k d_L = "
-                  << k * 2.0 * config_.packing.largeRadius << ", f_k = " << r.force() << " N, " << r.completed()
-                  << " realisations):\n";
-        if (r.completed() < 2) {
-            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
-            return;
-        }
-        const Eigen::VectorXd f = fs.mean();
-        const Eigen::VectorXd chi = (k / r.force()) * r.mean(observe::kAll);
-        const Eigen::VectorXd chiErr = (k / r.force()) * r.standardError(observe::kAll);
-        const auto lagTime = e.curves(observe::kAll, sampleTime).lagTime;
-        const Index last = lagTime.size() - 1;
-        const auto first = static_cast<Index>(std::floor(config_.fitFrom * static_cast<double>(last)));
-        const Index count = last - first + 1;
-        const Eigen::VectorXd x = f.segment(first, count);
-        const Eigen::VectorXd y = chi.segment(first, count);
-        const Eigen::VectorXd sy = chiErr.segment(first, count);
-        double teff = std::numeric_limits<double>::quiet_NaN();
-        double teffErr = teff;
-        try {
-            const auto fit = observe::fitLine(x, y, sy, x.minCoeff(), x.maxCoeff());
-            teff = -0.5 / fit.slope;
-            teffErr = std::abs(teff) * fit.slopeError / std::abs(fit.slope);
-        } catch (const InputError&) {
-            // too few points on the late branch
-        }
-        std::cout << "  T_eff (ISF, parametric slope) = " << std::setprecision(4) << teff << " +- " << std::setprecision(2)
-                  << teffErr << " J   (F_s(k, t_max) = " << std::setprecision(3) << f[last] << ")\n";
-        writeResult(*file_, "all/T_eff_isf", teff, teffErr, "J", "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
-        const io::Shape shape{static_cast<Index>(f.size())};
-        file_->writeDataset("/curves/all/fs_k", std::span<const double>(f.data(), static_cast<std::size_t>(f.size())), shape, "1",
-                            "self-intermediate scattering function F_s(k, t) along z");
-        file_->writeDataset("/curves/all/chi_k", std::span<const double>(chi.data(), static_cast<std::size_t>(chi.size())), shape,
-                            "J-1", "ISF response chi_k(t) per unit energy amplitude f_k/k");
-        file_->writeDataset("/curves/all/chi_k_err", std::span<const double>(chiErr.data(), static_cast<std::size_t>(chiErr.size())),
-                            shape, "J-1", "standard error over realisations");
-        file_->setAttribute("/curves/all/fs_k", "wavenumber", k);
-        file_->setAttribute("/curves/all/fs_k", "n", static_cast<std::int64_t>(isfN_));
     }
 
     /// One row of the error-against-run-time table: the Einstein estimates on a prefix of the run.
@@ -588,58 +440,6 @@ private:
                             "d log(error)/d log(time) of sigma_xy, D_z, chi_z, T_eff");
     }
 
-    /// D_z, χ_z and T_eff per species: printed with the paper's dimensionless groups and written
-    /// to /results/<species>/ and /curves/<species>/.
-    void summariseEinstein(const core::observe::EinsteinMeasurement& e, double sampleTime, double rate, double pressure)
-    {
-        using namespace core;
-        const double diameter = 2.0 * config_.packing.largeRadius;
-        const char* names[] = {"all", "large", "small"};
-        const int species[] = {observe::kAll, kLarge, kSmall};
-        observe::EinsteinEstimate est[3];
-        for (int k = 0; k < 3; ++k) est[k] = e.estimate(species[k], sampleTime, config_.fitFrom);
-        std::cout << "Einstein relation along z (lags " << std::setprecision(3) << config_.fitFrom << " to 1 of "
-                  << sampleTime * static_cast<double>(e.curves(observe::kAll, sampleTime).lagTime.size() - 1)
-                  << " s fitted; errors from "
-                  << (est[0].blocks > 0 ? std::to_string(est[0].blocks) + " independent time blocks"
-                                        : std::string("the fit only (run too short for blocks): a lower bound"))
-                  << "):\n";
-        for (int k = 0; k < 3; ++k) {
-            const auto c = e.curves(species[k], sampleTime);
-            writeResult(*file_, std::string(names[k]) + "/D_z", est[k].diffusion, est[k].diffusionError, "m2 s-1",
-                        "diffusion coefficient along z, slope/2 of the MSD");
-            std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "D_z = " << std::setprecision(4)
-                      << est[k].diffusion << " +- " << std::setprecision(2) << est[k].diffusionError << " m^2/s";
-            if (rate > 0.0) std::cout << " (D/(rate d^2) = " << std::setprecision(3) << est[k].diffusion / (rate * diameter * diameter) << ")";
-            const std::string curves = std::string("/curves/") + names[k];
-            const auto span = [](const Eigen::VectorXd& v) { return std::span<const double>(v.data(), static_cast<std::size_t>(v.size())); };
-            const io::Shape shape{static_cast<Index>(c.lagTime.size())};
-            file_->writeDataset(curves + "/lag_time", span(c.lagTime), shape, "s", "lag time of the correlators");
-            file_->writeDataset(curves + "/msd_z", span(c.msd), shape, "m2", "mean-square displacement along z (within charge groups)");
-            file_->writeDataset(curves + "/msd_z_err", span(c.msdError), shape, "m2", "standard error from origin blocks");
-            if (e.hasProbe()) {
-                writeResult(*file_, std::string(names[k]) + "/chi_z", est[k].mobility, est[k].mobilityError, "s kg-1",
-                            "mobility along z, slope of AD/f");
-                writeResult(*file_, std::string(names[k]) + "/T_eff", est[k].temperature, est[k].temperatureError, "J",
-                            "effective temperature D_z/chi_z");
-                file_->writeDataset(curves + "/ad_z", span(c.ad), shape, "m", "average displacement <eps dz> along z");
-                file_->writeDataset(curves + "/ad_z_err", span(c.adError), shape, "m", "standard error from origin blocks");
-                std::cout << "  chi_z = " << std::setprecision(4) << est[k].mobility << " +- " << std::setprecision(2)
-                          << est[k].mobilityError << " s/kg  T_eff = " << std::setprecision(4) << est[k].temperature
-                          << " +- " << std::setprecision(2) << est[k].temperatureError << " J";
-                if (pressure > 0.0) std::cout << " (T_eff/(P d^3) = " << std::setprecision(3) << est[k].temperature / (pressure * diameter * diameter * diameter) << ")";
-            }
-            std::cout << "\n";
-        }
-        std::cout << "  D_s/D_l = " << std::setprecision(4) << est[2].diffusion / est[1].diffusion;
-        if (e.hasProbe())
-            std::cout << "  chi_s/chi_l = " << est[2].mobility / est[1].mobility << "  f/(P d^2) = "
-                      << config_.probeForce / (pressure * diameter * diameter);
-        std::cout << "  (d_l/d_s = " << 1.0 / config_.packing.sizeRatio << ")\n";
-        file_->setAttribute("/curves", "fit_from", est[0].fitFrom);
-        file_->setAttribute("/curves", "fit_to", est[0].fitTo);
-    }
-
     void summarise(core::Simulation<Law>& sim, const std::vector<core::observe::BlockAverage>& blocks, double rate,
                    core::Index stepsRun, double wall)
     {
@@ -691,7 +491,6 @@ private:
     static constexpr double kPrefixFractions[kPrefixCount] = {0.0625, 0.125, 0.25, 0.5, 1.0};
     std::vector<Prefix> prefixes_;
     double shearStartTime_ = 0.0; ///< simulated time at which the shear stage began [s]
-    int isfN_ = 0;                ///< n of the ISF wavenumber actually used
 };
 
 /// The whole run for one compiled contact law.

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: MIT
+/// FdrMeasurements<Law>: the fluctuation–dissipation measurements along z that a scene asks for —
+/// Einstein (MSD, AD with a permanent probe), switch-on replicas, the ISF route — and their report.
+#pragma once
+
+#include "results.hpp"
+#include "shear_md_config.hpp"
+
+#include "core/io/h5_file.hpp"
+#include "core/observe/einstein.hpp"
+#include "core/observe/linear_fit.hpp"
+#include "core/observe/self_scattering.hpp"
+#include "core/probe_force.hpp"
+#include "core/simulation.hpp"
+#include "core/switch_on_response.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace shear_md {
+
+template <class Law>
+class FdrMeasurements {
+public:
+    /// Sets up what `config` asks for on a run of `steps` steps observed every `every` steps; a
+    /// permanent probe force is put on `sim` here. Asking for nothing builds nothing.
+    FdrMeasurements(const ShearMdConfig& config, const Law& law, core::Simulation<Law>& sim, core::Index steps,
+                    core::Index every)
+        : config_(config), sampleTime_(static_cast<double>(every) * sim.timeStep())
+    {
+        using namespace core;
+        if (!config.measuresMsd()) return;
+        {
+            Eigen::VectorXd charge;
+            if (config.probeForce > 0.0) {
+                charge = balancedCharges(sim.particles().species, config.chargeSeed);
+                sim.setProbeForce(ProbeForce{config.probeForce, charge});
+            }
+            const double runTime = static_cast<double>(steps) * sim.timeStep();
+            const double lagTime = config.maxLag > 0.0 ? config.maxLag : runTime / 16.0;
+            const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime_)));
+            // Up to 8 independent time blocks of at least two longest lags carry the errors.
+            const Index totalSamples = steps / every;
+            const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
+            const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
+            einstein_.emplace(sim.particles(), charge, config.probeForce, lags, std::max<Index>(1, lags / 20),
+                             samplesPerBlock);
+            if (config.switchOnForce > 0.0) {
+                // Realisations spread evenly over the run, each `lags` samples long.
+                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.switchOnRealisations);
+                switchOn_.emplace(law, config.switchOnForce, lags, spacing, config.switchOnRealisations,
+                                 config.chargeSeed);
+            }
+            if (config.isfForce > 0.0) {
+                // k = 2πn/L_z, commensurate; n at the S(k) peak of the starting state unless given
+                // (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
+                const double lz = sim.box().length().z();
+                int n = config.isfMode;
+                if (n == 0) {
+                    const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
+                    const int nMax = static_cast<int>(std::ceil(lz / (config.packing.sizeRatio * config.packing.largeRadius)));
+                    n = observe::structureFactorPeak(z, lz, nMax);
+                }
+                isfN_ = n;
+                const double k = observe::commensurateWavenumber(n, lz);
+                scattering_.emplace(k, lags, std::max<Index>(1, lags / 20));
+                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.isfRealisations);
+                isfResponse_.emplace(law, config.isfForce, lags, spacing, config.isfRealisations,
+                                    config.chargeSeed + 1000003, k);
+            }
+        }
+    }
+
+    /// Time between samples [s].
+    double sampleTime() const { return sampleTime_; }
+    const core::observe::EinsteinMeasurement* einstein() const { return einstein_ ? &*einstein_ : nullptr; }
+
+    /// Advances the replicas by one step (after the main run's step).
+    void step()
+    {
+        if (switchOn_) switchOn_->step();
+        if (isfResponse_) isfResponse_->step();
+    }
+
+    /// Takes one sample of the main run.
+    void sample(core::Simulation<Law>& sim)
+    {
+        if (einstein_) einstein_->add(sim.particles(), sim.box().length().z());
+        if (switchOn_) switchOn_->sample(sim);
+        if (isfResponse_) {
+            const auto& ps = sim.particles();
+            scattering_->add(ps.position.row(2).transpose() +
+                             sim.box().length().z() * ps.image.row(2).transpose().template cast<double>());
+            isfResponse_->sample(sim);
+        }
+    }
+
+    /// Prints the estimates with the paper's dimensionless groups and writes /results and /curves.
+    /// @param pressure mean contact pressure [Pa], for T_eff/(P d³) and f/(P d²)
+    void report(core::io::H5File& file, double rate, double pressure) const
+    {
+        if (!einstein_) return;
+        reportEinstein(file, *einstein_, sampleTime_, rate, pressure);
+        if (switchOn_) reportSwitchOn(file, *switchOn_, *einstein_, sampleTime_);
+        if (isfResponse_) reportIsf(file, *isfResponse_, *scattering_, *einstein_, sampleTime_);
+    }
+
+private:
+    /// χ_z and T_eff of the switch-on protocol: AD(t) from the replicas against the MSD of the
+    /// unperturbed run, both fitted on the same window; written beside the Einstein results.
+    void reportSwitchOn(core::io::H5File& file, const core::SwitchOnResponse<Law>& r,
+                        const core::observe::EinsteinMeasurement& e, double sampleTime) const
+    {
+        using namespace core;
+        const char* names[] = {"all", "large", "small"};
+        const int species[] = {observe::kAll, kLarge, kSmall};
+        std::cout << "switch-on protocol (" << r.completed() << " realisations, f = " << r.force() << " N):\n";
+        if (r.completed() < 2) {
+            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
+            return;
+        }
+        for (int k = 0; k < 3; ++k) {
+            const auto c = e.curves(species[k], sampleTime);
+            const Eigen::VectorXd ad = r.mean(species[k]);
+            const Eigen::VectorXd adErr = r.standardError(species[k]);
+            const double lo = config_.fitFrom * c.lagTime[c.lagTime.size() - 1];
+            const double hi = c.lagTime[c.lagTime.size() - 1];
+            const auto fitAd = observe::fitLine(c.lagTime, ad, adErr, lo, hi);
+            const auto est = e.estimate(species[k], sampleTime, config_.fitFrom);
+            const double chi = fitAd.slope / r.force();
+            const double chiErr = fitAd.slopeError / r.force();
+            const double teff = est.diffusion / chi;
+            const double teffErr = std::abs(teff) * std::hypot(est.diffusionError / est.diffusion, chiErr / chi);
+            writeResult(file, std::string(names[k]) + "/chi_z_switch_on", chi, chiErr, "s kg-1",
+                        "mobility from the switch-on response (error from realisations, fit)");
+            writeResult(file, std::string(names[k]) + "/T_eff_switch_on", teff, teffErr, "J",
+                        "D_z of the unperturbed run over the switch-on mobility");
+            const std::string curves = std::string("/curves/") + names[k];
+            const io::Shape shape{static_cast<Index>(ad.size())};
+            file.writeDataset(curves + "/ad_z_switch_on", std::span<const double>(ad.data(), static_cast<std::size_t>(ad.size())),
+                                shape, "m", "switch-on average displacement <eps dz>, force on at lag 0");
+            file.writeDataset(curves + "/ad_z_switch_on_err", std::span<const double>(adErr.data(), static_cast<std::size_t>(adErr.size())),
+                                shape, "m", "standard error over realisations");
+            std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "chi_z = " << std::setprecision(4)
+                      << chi << " +- " << std::setprecision(2) << chiErr << " s/kg  T_eff = " << std::setprecision(4) << teff
+                      << " +- " << std::setprecision(2) << teffErr << " J\n";
+        }
+    }
+
+    /// The ISF route (physics.md §5.2): F_s(k, t) of the unperturbed run, χ_k = (k/f_k)·response of
+    /// the replicas, and T_eff from the parametric slope dχ_k/dF_s = −1/(2T_eff) on the late-time
+    /// branch (lags in the fit window), beside the Einstein T_eff.
+    void reportIsf(core::io::H5File& file, const core::SwitchOnResponse<Law>& r, const core::observe::SelfScattering& fs,
+                   const core::observe::EinsteinMeasurement& e, double sampleTime) const
+    {
+        using namespace core;
+        const double k = fs.wavenumber();
+        std::cout << "ISF route (k = 2 pi " << isfN_ << "/L_z = " << std::setprecision(4) << k << " 1/m, k d_L = "
+                  << k * 2.0 * config_.packing.largeRadius << ", f_k = " << r.force() << " N, " << r.completed()
+                  << " realisations):\n";
+        if (r.completed() < 2) {
+            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
+            return;
+        }
+        const Eigen::VectorXd f = fs.mean();
+        const Eigen::VectorXd chi = (k / r.force()) * r.mean(observe::kAll);
+        const Eigen::VectorXd chiErr = (k / r.force()) * r.standardError(observe::kAll);
+        const auto lagTime = e.curves(observe::kAll, sampleTime).lagTime;
+        const Index last = lagTime.size() - 1;
+        const auto first = static_cast<Index>(std::floor(config_.fitFrom * static_cast<double>(last)));
+        const Index count = last - first + 1;
+        const Eigen::VectorXd x = f.segment(first, count);
+        const Eigen::VectorXd y = chi.segment(first, count);
+        const Eigen::VectorXd sy = chiErr.segment(first, count);
+        double teff = std::numeric_limits<double>::quiet_NaN();
+        double teffErr = teff;
+        try {
+            const auto fit = observe::fitLine(x, y, sy, x.minCoeff(), x.maxCoeff());
+            teff = -0.5 / fit.slope;
+            teffErr = std::abs(teff) * fit.slopeError / std::abs(fit.slope);
+        } catch (const InputError&) {
+            // too few points on the late branch
+        }
+        std::cout << "  T_eff (ISF, parametric slope) = " << std::setprecision(4) << teff << " +- " << std::setprecision(2)
+                  << teffErr << " J   (F_s(k, t_max) = " << std::setprecision(3) << f[last] << ")\n";
+        writeResult(file, "all/T_eff_isf", teff, teffErr, "J", "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
+        const io::Shape shape{static_cast<Index>(f.size())};
+        file.writeDataset("/curves/all/fs_k", std::span<const double>(f.data(), static_cast<std::size_t>(f.size())), shape, "1",
+                            "self-intermediate scattering function F_s(k, t) along z");
+        file.writeDataset("/curves/all/chi_k", std::span<const double>(chi.data(), static_cast<std::size_t>(chi.size())), shape,
+                            "J-1", "ISF response chi_k(t) per unit energy amplitude f_k/k");
+        file.writeDataset("/curves/all/chi_k_err", std::span<const double>(chiErr.data(), static_cast<std::size_t>(chiErr.size())),
+                            shape, "J-1", "standard error over realisations");
+        file.setAttribute("/curves/all/fs_k", "wavenumber", k);
+        file.setAttribute("/curves/all/fs_k", "n", static_cast<std::int64_t>(isfN_));
+    }
+
+    /// D_z, χ_z and T_eff per species: printed with the paper's dimensionless groups and written
+    /// to /results/<species>/ and /curves/<species>/.
+    void reportEinstein(core::io::H5File& file, const core::observe::EinsteinMeasurement& e, double sampleTime, double rate,
+                        double pressure) const
+    {
+        using namespace core;
+        const double diameter = 2.0 * config_.packing.largeRadius;
+        const char* names[] = {"all", "large", "small"};
+        const int species[] = {observe::kAll, kLarge, kSmall};
+        observe::EinsteinEstimate est[3];
+        for (int k = 0; k < 3; ++k) est[k] = e.estimate(species[k], sampleTime, config_.fitFrom);
+        std::cout << "Einstein relation along z (lags " << std::setprecision(3) << config_.fitFrom << " to 1 of "
+                  << sampleTime * static_cast<double>(e.curves(observe::kAll, sampleTime).lagTime.size() - 1)
+                  << " s fitted; errors from "
+                  << (est[0].blocks > 0 ? std::to_string(est[0].blocks) + " independent time blocks"
+                                        : std::string("the fit only (run too short for blocks): a lower bound"))
+                  << "):\n";
+        for (int k = 0; k < 3; ++k) {
+            const auto c = e.curves(species[k], sampleTime);
+            writeResult(file, std::string(names[k]) + "/D_z", est[k].diffusion, est[k].diffusionError, "m2 s-1",
+                        "diffusion coefficient along z, slope/2 of the MSD");
+            std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "D_z = " << std::setprecision(4)
+                      << est[k].diffusion << " +- " << std::setprecision(2) << est[k].diffusionError << " m^2/s";
+            if (rate > 0.0) std::cout << " (D/(rate d^2) = " << std::setprecision(3) << est[k].diffusion / (rate * diameter * diameter) << ")";
+            const std::string curves = std::string("/curves/") + names[k];
+            const auto span = [](const Eigen::VectorXd& v) { return std::span<const double>(v.data(), static_cast<std::size_t>(v.size())); };
+            const io::Shape shape{static_cast<Index>(c.lagTime.size())};
+            file.writeDataset(curves + "/lag_time", span(c.lagTime), shape, "s", "lag time of the correlators");
+            file.writeDataset(curves + "/msd_z", span(c.msd), shape, "m2", "mean-square displacement along z (within charge groups)");
+            file.writeDataset(curves + "/msd_z_err", span(c.msdError), shape, "m2", "standard error from origin blocks");
+            if (e.hasProbe()) {
+                writeResult(file, std::string(names[k]) + "/chi_z", est[k].mobility, est[k].mobilityError, "s kg-1",
+                            "mobility along z, slope of AD/f");
+                writeResult(file, std::string(names[k]) + "/T_eff", est[k].temperature, est[k].temperatureError, "J",
+                            "effective temperature D_z/chi_z");
+                file.writeDataset(curves + "/ad_z", span(c.ad), shape, "m", "average displacement <eps dz> along z");
+                file.writeDataset(curves + "/ad_z_err", span(c.adError), shape, "m", "standard error from origin blocks");
+                std::cout << "  chi_z = " << std::setprecision(4) << est[k].mobility << " +- " << std::setprecision(2)
+                          << est[k].mobilityError << " s/kg  T_eff = " << std::setprecision(4) << est[k].temperature
+                          << " +- " << std::setprecision(2) << est[k].temperatureError << " J";
+                if (pressure > 0.0) std::cout << " (T_eff/(P d^3) = " << std::setprecision(3) << est[k].temperature / (pressure * diameter * diameter * diameter) << ")";
+            }
+            std::cout << "\n";
+        }
+        std::cout << "  D_s/D_l = " << std::setprecision(4) << est[2].diffusion / est[1].diffusion;
+        if (e.hasProbe())
+            std::cout << "  chi_s/chi_l = " << est[2].mobility / est[1].mobility << "  f/(P d^2) = "
+                      << config_.probeForce / (pressure * diameter * diameter);
+        std::cout << "  (d_l/d_s = " << 1.0 / config_.packing.sizeRatio << ")\n";
+        file.setAttribute("/curves", "fit_from", est[0].fitFrom);
+        file.setAttribute("/curves", "fit_to", est[0].fitTo);
+    }
+
+    const ShearMdConfig& config_;
+    double sampleTime_;
+    std::optional<core::observe::EinsteinMeasurement> einstein_;
+    std::optional<core::SwitchOnResponse<Law>> switchOn_;
+    std::optional<core::observe::SelfScattering> scattering_;
+    std::optional<core::SwitchOnResponse<Law>> isfResponse_;
+    int isfN_ = 0; ///< n of the ISF wavenumber actually used
+};
+
+} // namespace shear_md
