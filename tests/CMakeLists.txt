@@ -19,6 +19,7 @@ add_executable(unit_tests
   unit/config_test.cpp
   unit/herschel_bulkley_test.cpp
   unit/linear_response_test.cpp
+  unit/anchor_state_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config GTest::gtest_main GSL::gsl HDF5::HDF5)
