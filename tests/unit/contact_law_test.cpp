@@ -37,6 +37,7 @@ TEST(ContactLaw, TorquesConserveAngularMomentumOfThePair)
     g.relativeVelocity = Vec3(0.01, 0.02, -0.005);
     g.armI = ri - 0.5 * overlap;
     g.armJ = rj - 0.5 * overlap;
+    completeGeometry(g);
     HertzMindlin::History history;
     history.displacement = Vec3(1, 1, 0).cross(g.normal) * 1e-8;
     const ContactForce cf = law.evaluate(g, history, 1e-9);

@@ -34,6 +34,7 @@ ContactGeometry geometryAt(double overlap, Vec3 relativeVelocity = Vec3::Zero())
     g.effectiveMass = 1e-9;
     g.relativeVelocity = relativeVelocity;
     g.armI = g.armJ = kRadius;
+    core::contact::completeGeometry(g);
     return g;
 }
 } // namespace

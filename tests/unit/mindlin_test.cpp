@@ -33,6 +33,7 @@ ContactGeometry sliding(Vec3 normal, Vec3 velocity, double overlap = 1e-7)
     g.effectiveMass = 1e-9;
     g.relativeVelocity = velocity;
     g.armI = g.armJ = kRadius;
+    core::contact::completeGeometry(g);
     return g;
 }
 } // namespace
@@ -70,6 +71,7 @@ TEST(MindlinSpring, SlidesAtTheCoulombLimitAndUnloadsElastically)
     EXPECT_NEAR((kt * history.displacement + force).norm(), 0.0, kRoundoff * normalForce);
     // Reverse the motion for one step: the spring unloads with slope k_t from the cone.
     g.relativeVelocity = Vec3(0, 0, -0.05);
+    core::contact::completeGeometry(g);
     const Vec3 unloaded = mindlin.evaluate(g, normalForce, history, dt);
     EXPECT_NEAR(unloaded.z() - force.z(), kt * 0.05 * dt, 1e-9 * kt * 0.05 * dt);
 }

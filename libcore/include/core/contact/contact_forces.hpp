@@ -74,6 +74,7 @@ template <bool kObserve, class Law>
         g.relativeVelocity += g.normal.cross(g.armI * particles.angularVelocity.col(i) +
                                              g.armJ * particles.angularVelocity.col(j));
     }
+    completeGeometry(g);
 
     typename Law::History scratch{};
     typename Law::History* history = &scratch;

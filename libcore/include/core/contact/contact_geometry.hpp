@@ -4,6 +4,8 @@
 
 #include "core/types.hpp"
 
+#include <cmath>
+
 namespace core::contact {
 
 /// Geometry and kinematics of a pair i–j in contact. The normal points from j to i, so a
@@ -16,8 +18,18 @@ struct ContactGeometry {
     double effectiveRadius;  ///< R* = R_i R_j/(R_i + R_j) [m]
     double effectiveMass;    ///< m* = m_i m_j/(m_i + m_j) [kg]
     Vec3 relativeVelocity;   ///< v_i − v_j at the contact point [m/s]
+    double normalSpeed;      ///< relativeVelocity · normal, < 0 when approaching [m/s]
+    double contactRadius;    ///< a = √(R* δ), shared by the normal and tangential stiffness [m]
     double armI;             ///< distance from i's centre to the contact point, R_i − δ/2 [m]
     double armJ;             ///< distance from j's centre to the contact point, R_j − δ/2 [m]
 };
+
+/// Fills the derived fields (normal speed, contact radius) from the others: the pair loop and every
+/// hand-made geometry call this, so the laws can rely on them.
+inline void completeGeometry(ContactGeometry& g)
+{
+    g.normalSpeed = g.relativeVelocity.dot(g.normal);
+    g.contactRadius = std::sqrt(g.effectiveRadius * g.overlap);
+}
 
 } // namespace core::contact

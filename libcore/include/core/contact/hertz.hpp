@@ -46,11 +46,9 @@ struct Hertz {
     /// never attracts (LAMMPS' pair granular without limit_damping does not clamp).
     [[gnu::always_inline]] NormalForce evaluate(const ContactGeometry& g) const
     {
-        const double contactRadius = std::sqrt(g.effectiveRadius * g.overlap); // a
-        const double k = 2.0 * params.effectiveModulus * contactRadius;
+        const double k = 2.0 * params.effectiveModulus * g.contactRadius;
         const double elastic = (2.0 / 3.0) * k * g.overlap;
-        const double normalSpeed = g.relativeVelocity.dot(g.normal); // < 0 when approaching
-        const double viscous = -2.0 * params.dampingRatio * std::sqrt(g.effectiveMass * k) * normalSpeed;
+        const double viscous = -2.0 * params.dampingRatio * std::sqrt(g.effectiveMass * k) * g.normalSpeed;
         // (One sqrt for a and one for √(m* k): the fourth root δ^{1/4} has no cheaper form.)
         return {std::max(elastic + viscous, 0.0), k};
     }

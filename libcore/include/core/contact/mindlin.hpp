@@ -49,17 +49,20 @@ struct Mindlin {
                                          double dt) const
     {
         Vec3& xi = history.displacement;
-        // Rotate into the current tangent plane, keeping |ξ| (the pair has turned rigidly).
+        // Rotate into the current tangent plane, keeping |ξ| (the pair has turned rigidly); n is a
+        // unit vector, so the projected length is known without a second norm.
         const double lengthBefore2 = xi.squaredNorm();
-        xi -= xi.dot(g.normal) * g.normal;
-        const double lengthAfter2 = xi.squaredNorm();
-        if (lengthAfter2 > 0.0) xi *= std::sqrt(lengthBefore2 / lengthAfter2);
+        if (lengthBefore2 > 0.0) {
+            const double along = xi.dot(g.normal);
+            xi -= along * g.normal;
+            const double lengthAfter2 = lengthBefore2 - along * along;
+            if (lengthAfter2 > 0.0) xi *= std::sqrt(lengthBefore2 / lengthAfter2);
+        }
 
-        const Vec3 tangentialVelocity =
-            g.relativeVelocity - g.relativeVelocity.dot(g.normal) * g.normal;
+        const Vec3 tangentialVelocity = g.relativeVelocity - g.normalSpeed * g.normal;
         xi += tangentialVelocity * dt;
 
-        const double kt = stiffness(g.overlap, g.effectiveRadius);
+        const double kt = 8.0 * params.effectiveShearModulus * g.contactRadius;
         Vec3 force = -kt * xi;
         const double limit = params.friction * normalForce;
         const double magnitude2 = force.squaredNorm();
