@@ -34,44 +34,42 @@ public:
     {
         using namespace core;
         if (!config.measuresMsd()) return;
-        {
-            Eigen::VectorXd charge;
-            if (config.probeForce > 0.0) {
-                charge = balancedCharges(sim.particles().species, config.chargeSeed);
-                sim.setProbeForce(ProbeForce{config.probeForce, charge});
+        Eigen::VectorXd charge;
+        if (config.probeForce > 0.0) {
+            charge = balancedCharges(sim.particles().species, config.chargeSeed);
+            sim.setProbeForce(ProbeForce{config.probeForce, charge});
+        }
+        const double runTime = static_cast<double>(steps) * sim.timeStep();
+        const double lagTime = config.maxLag > 0.0 ? config.maxLag : runTime / 16.0;
+        const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime_)));
+        // Up to 8 independent time blocks of at least two longest lags carry the errors.
+        const Index totalSamples = steps / every;
+        const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
+        const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
+        einstein_.emplace(sim.particles(), charge, config.probeForce, lags, std::max<Index>(1, lags / 20),
+                         samplesPerBlock);
+        if (config.switchOnForce > 0.0) {
+            // Realisations spread evenly over the run, each `lags` samples long.
+            const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.switchOnRealisations);
+            switchOn_.emplace(law, config.switchOnForce, lags, spacing, config.switchOnRealisations,
+                             config.chargeSeed);
+        }
+        if (config.isfForce > 0.0) {
+            // k = 2πn/L_z, commensurate; n at the S(k) peak of the starting state unless given
+            // (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
+            const double lz = sim.box().length().z();
+            int n = config.isfMode;
+            if (n == 0) {
+                const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
+                const int nMax = static_cast<int>(std::ceil(lz / (config.packing.sizeRatio * config.packing.largeRadius)));
+                n = observe::structureFactorPeak(z, lz, nMax);
             }
-            const double runTime = static_cast<double>(steps) * sim.timeStep();
-            const double lagTime = config.maxLag > 0.0 ? config.maxLag : runTime / 16.0;
-            const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime_)));
-            // Up to 8 independent time blocks of at least two longest lags carry the errors.
-            const Index totalSamples = steps / every;
-            const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
-            const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
-            einstein_.emplace(sim.particles(), charge, config.probeForce, lags, std::max<Index>(1, lags / 20),
-                             samplesPerBlock);
-            if (config.switchOnForce > 0.0) {
-                // Realisations spread evenly over the run, each `lags` samples long.
-                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.switchOnRealisations);
-                switchOn_.emplace(law, config.switchOnForce, lags, spacing, config.switchOnRealisations,
-                                 config.chargeSeed);
-            }
-            if (config.isfForce > 0.0) {
-                // k = 2πn/L_z, commensurate; n at the S(k) peak of the starting state unless given
-                // (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
-                const double lz = sim.box().length().z();
-                int n = config.isfMode;
-                if (n == 0) {
-                    const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
-                    const int nMax = static_cast<int>(std::ceil(lz / (config.packing.sizeRatio * config.packing.largeRadius)));
-                    n = observe::structureFactorPeak(z, lz, nMax);
-                }
-                isfN_ = n;
-                const double k = observe::commensurateWavenumber(n, lz);
-                scattering_.emplace(k, lags, std::max<Index>(1, lags / 20));
-                const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.isfRealisations);
-                isfResponse_.emplace(law, config.isfForce, lags, spacing, config.isfRealisations,
-                                    config.chargeSeed + 1000003, k);
-            }
+            isfN_ = n;
+            const double k = observe::commensurateWavenumber(n, lz);
+            scattering_.emplace(k, lags, std::max<Index>(1, lags / 20));
+            const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.isfRealisations);
+            isfResponse_.emplace(law, config.isfForce, lags, spacing, config.isfRealisations,
+                                config.chargeSeed + 1000003, k);
         }
     }
 
