@@ -7,3 +7,8 @@ grantherm_set_warnings(shear_md_config)
 add_executable(shear_md main.cpp)
 target_link_libraries(shear_md PRIVATE shear_md_config)
 grantherm_set_warnings(shear_md)
+
+# flow_curves: fits across result files (Herschel–Bulkley, power laws, viscosity exponent).
+add_executable(flow_curves flow_curves.cpp)
+target_link_libraries(flow_curves PRIVATE grantherm::core)
+grantherm_set_warnings(flow_curves)

@@ -52,4 +52,7 @@ add_test(NAME cli.checkpoint_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
 add_test(NAME cli.stages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_stages)
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.flow_curves
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/flow_curves.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:flow_curves>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_flow_curves)
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves PROPERTIES LABELS cli TIMEOUT 300)
