@@ -23,6 +23,7 @@
 #include "core/simulation.hpp"
 #include "core/switch_on_response.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -409,16 +410,23 @@ private:
             }
             return m >= 3 ? (m * sxy2 - sx * sy) / (m * sxx - sx * sx) : nan;
         };
+        // The Einstein columns only when something was measured along z.
+        const bool measured = std::any_of(d.begin(), d.end(), [](double v) { return std::isfinite(v); });
         std::cout << "error against run time (block errors on growing prefixes):\n"
-                  << "  fraction   time [s]   strain   wall [s]   sigma_xy [Pa]          D_z(all) [m^2/s]       T_eff(all) [J]\n";
-        for (std::size_t k = 0; k < n; ++k)
+                  << "  fraction   time [s]   strain   wall [s]   sigma_xy [Pa]"
+                  << (measured ? "          D_z(all) [m^2/s]       T_eff(all) [J]" : "") << "\n";
+        for (std::size_t k = 0; k < n; ++k) {
             std::cout << "  " << std::setw(8) << std::setprecision(4) << fraction[k] << std::setw(11) << std::setprecision(3)
                       << time[k] << std::setw(9) << strain[k] << std::setw(10) << wall[k] << "   " << std::setprecision(4)
-                      << sxy[k] << " +- " << std::setprecision(2) << sxyErr[k] << "   " << std::setprecision(4) << d[k]
-                      << " +- " << std::setprecision(2) << dErr[k] << "   " << std::setprecision(4) << teff[k] << " +- "
-                      << std::setprecision(2) << teffErr[k] << "\n";
-        std::cout << "  slope of log(error) vs log(time): sigma_xy " << std::setprecision(3) << slope(sxyErr) << ", D_z "
-                  << slope(dErr) << ", chi_z " << slope(chiErr) << ", T_eff " << slope(teffErr) << " (-1/2 when converged)\n";
+                      << sxy[k] << " +- " << std::setprecision(2) << sxyErr[k];
+            if (measured)
+                std::cout << "   " << std::setprecision(4) << d[k] << " +- " << std::setprecision(2) << dErr[k] << "   "
+                          << std::setprecision(4) << teff[k] << " +- " << std::setprecision(2) << teffErr[k];
+            std::cout << "\n";
+        }
+        std::cout << "  slope of log(error) vs log(time): sigma_xy " << std::setprecision(3) << slope(sxyErr);
+        if (measured) std::cout << ", D_z " << slope(dErr) << ", chi_z " << slope(chiErr) << ", T_eff " << slope(teffErr);
+        std::cout << " (-1/2 once the error is statistical; early prefixes hold the start-up transient)\n";
         const io::Shape shape{static_cast<Index>(n)};
         const auto put = [&](const char* name, const std::vector<double>& v, const char* unit, const char* what) {
             file_->writeDataset(std::string("/results/error_vs_time/") + name, std::span<const double>(v), shape, unit, what);
