@@ -4,6 +4,7 @@
 #include "core/contact/material.hpp"
 
 #include "approx.hpp"
+#include "contact_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ using core::contact::Material;
 namespace {
 constexpr double kRoundoff = 1e-12;          // closed-form double arithmetic
 constexpr double kFiniteDifference = 1e-8;   // central difference, h = 1e-5 δ: O(h²) ≈ 1e-10
-constexpr double kRadius = 50e-6;            // glass bead, R_L = 50 µm
+constexpr double kRadius = test::kBeadRadius; // glass bead, R_L = 50 µm
 
 Hertz glassHertz(double dampingRatio = 0.0)
 {
@@ -27,15 +28,7 @@ Hertz glassHertz(double dampingRatio = 0.0)
 
 ContactGeometry geometryAt(double overlap, Vec3 relativeVelocity = Vec3::Zero())
 {
-    ContactGeometry g;
-    g.normal = Vec3::UnitX();
-    g.overlap = overlap;
-    g.effectiveRadius = 0.5 * kRadius;
-    g.effectiveMass = 1e-9;
-    g.relativeVelocity = relativeVelocity;
-    g.armI = g.armJ = kRadius;
-    core::contact::completeGeometry(g);
-    return g;
+    return test::beadContact(Vec3::UnitX(), overlap, relativeVelocity);
 }
 } // namespace
 

@@ -4,6 +4,7 @@
 #include "core/contact/mindlin.hpp"
 
 #include "approx.hpp"
+#include "contact_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ using core::contact::Mindlin;
 
 namespace {
 constexpr double kRoundoff = 1e-12; // closed-form arithmetic
-constexpr double kRadius = 50e-6;
+constexpr double kRadius = test::kBeadRadius;
 
 Mindlin glassMindlin(double friction)
 {
@@ -26,15 +27,7 @@ Mindlin glassMindlin(double friction)
 
 ContactGeometry sliding(Vec3 normal, Vec3 velocity, double overlap = 1e-7)
 {
-    ContactGeometry g;
-    g.normal = normal.normalized();
-    g.overlap = overlap;
-    g.effectiveRadius = 0.5 * kRadius;
-    g.effectiveMass = 1e-9;
-    g.relativeVelocity = velocity;
-    g.armI = g.armJ = kRadius;
-    core::contact::completeGeometry(g);
-    return g;
+    return test::beadContact(normal, overlap, velocity);
 }
 } // namespace
 
