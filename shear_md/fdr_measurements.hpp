@@ -23,6 +23,26 @@
 
 namespace shear_md {
 
+/// Samples in the longest lag of the correlators: measure.max-lag, or a sixteenth of the run.
+inline core::Index correlatorLags(const ShearMdConfig& config, core::Index steps, core::Index every, double timeStep)
+{
+    const double sampleTime = static_cast<double>(every) * timeStep;
+    const double lagTime = config.maxLag > 0.0 ? config.maxLag : static_cast<double>(steps) * timeStep / 16.0;
+    return std::max<core::Index>(4, static_cast<core::Index>(std::llround(lagTime / sampleTime)));
+}
+
+/// n of the ISF wavenumber k = 2πn/L_z (commensurate): measure.isf-n, or the S(k) peak of the
+/// current state (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
+template <class Law>
+int isfMode(const ShearMdConfig& config, const core::Simulation<Law>& sim)
+{
+    if (config.isfMode > 0) return config.isfMode;
+    const double lz = sim.box().length().z();
+    const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
+    const int nMax = static_cast<int>(std::ceil(lz / (config.packing.sizeRatio * config.packing.largeRadius)));
+    return core::observe::structureFactorPeak(z, lz, nMax);
+}
+
 template <class Law>
 class FdrMeasurements {
 public:
@@ -39,9 +59,7 @@ public:
             charge = balancedCharges(sim.particles().species, config.chargeSeed);
             sim.setProbeForce(ProbeForce{config.probeForce, charge});
         }
-        const double runTime = static_cast<double>(steps) * sim.timeStep();
-        const double lagTime = config.maxLag > 0.0 ? config.maxLag : runTime / 16.0;
-        const auto lags = std::max<Index>(4, static_cast<Index>(std::llround(lagTime / sampleTime_)));
+        const Index lags = correlatorLags(config, steps, every, sim.timeStep());
         // Up to 8 independent time blocks of at least two longest lags carry the errors.
         const Index totalSamples = steps / every;
         const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
@@ -55,17 +73,8 @@ public:
                              config.chargeSeed);
         }
         if (config.isfForce > 0.0) {
-            // k = 2πn/L_z, commensurate; n at the S(k) peak of the starting state unless given
-            // (n up to 2 L_z/d_S: k up to 4π/d_S, beyond the first peak near 2π/d).
-            const double lz = sim.box().length().z();
-            int n = config.isfMode;
-            if (n == 0) {
-                const Eigen::MatrixXd z = sim.particles().position.row(2).transpose();
-                const int nMax = static_cast<int>(std::ceil(lz / (config.packing.sizeRatio * config.packing.largeRadius)));
-                n = observe::structureFactorPeak(z, lz, nMax);
-            }
-            isfN_ = n;
-            const double k = observe::commensurateWavenumber(n, lz);
+            isfN_ = isfMode(config, sim);
+            const double k = observe::commensurateWavenumber(isfN_, sim.box().length().z());
             scattering_.emplace(k, lags, std::max<Index>(1, lags / 20));
             const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.isfRealisations);
             isfResponse_.emplace(law, config.isfForce, lags, spacing, config.isfRealisations,

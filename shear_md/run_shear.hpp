@@ -4,6 +4,7 @@
 #pragma once
 
 #include "fdr_measurements.hpp"
+#include "linear_response_scan.hpp"
 #include "progress_line.hpp"
 #include "results.hpp"
 #include "shear_md_config.hpp"
@@ -258,8 +259,11 @@ private:
             steps = static_cast<Index>(std::ceil(duration / sim.timeStep()));
             every = std::max<Index>(1, steps / config_.samples);
         }
-        // What the scene asks to measure along z (nothing: no charges, no correlators, no replicas).
-        FdrMeasurements<Law> fdr(config_, law_, sim, steps, every);
+        // What the scene asks to measure along z (nothing: no charges, no correlators, no replicas),
+        // with the forces a linear-response scan chooses.
+        ShearMdConfig measured = config_;
+        if (!counters) chooseForces(sim, steps, every, measured);
+        FdrMeasurements<Law> fdr(measured, law_, sim, steps, every);
         const double sampleTime = fdr.sampleTime();
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
@@ -331,6 +335,56 @@ private:
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
         fdr.report(*file_, rate, blocks[0].estimate().mean);
         errorAgainstRunTime(*series[1]);
+    }
+
+    /// Runs the linear-response scans the scene asks for, from the sheared state before the long
+    /// run, and puts the largest linear force into `measured` where the scene gives none. A force
+    /// the scene does give is checked against the range, and flagged if it lies outside it.
+    void chooseForces(core::Simulation<Law>& sim, core::Index steps, core::Index every, ShearMdConfig& measured)
+    {
+        using namespace core;
+        if (config_.scanForces.empty() && config_.isfScanForces.empty()) return;
+        const double diameter = 2.0 * config_.packing.largeRadius;
+        ScanSpec spec;
+        ShearMdConfig scanLag = config_;
+        if (config_.scanLag > 0.0) scanLag.maxLag = config_.scanLag;
+        spec.lags = correlatorLags(scanLag, steps, every, sim.timeStep());
+        spec.every = every;
+        spec.realisations = config_.scanRealisations;
+        spec.seed = config_.chargeSeed + 2000003;
+        spec.forceScale = preparedPressure_ && *preparedPressure_ > 0.0 ? *preparedPressure_ * diameter * diameter : 1.0;
+        const auto settle = [&](const observe::LinearRange& range, const char* key, double given, double& target) {
+            if (given == 0.0) {
+                target = range.largestForce;
+                std::cout << "  " << key << " = " << std::setprecision(4) << target << " N (largest linear force)\n";
+            } else if (given > range.largestForce * (1.0 + 1e-12)) {
+                std::cout << "  WARNING: " << key << " = " << given << " N lies outside the linear range (largest linear "
+                          << "force " << range.largestForce << " N): its results are flagged in /results/linear_response\n";
+            }
+            const double inRange = target <= range.largestForce * (1.0 + 1e-12) ? 1.0 : 0.0;
+            writeResult(*file_, std::string("linear_response/") + spec.name + "_force_used", target, 0.0, "N",
+                        std::string("force of the long run (") + key + ")");
+            writeResult(*file_, std::string("linear_response/") + spec.name + "_force_in_range", inRange, 0.0, "1",
+                        "1 if the force of the long run lies inside the linear range");
+        };
+        if (!config_.scanForces.empty()) {
+            spec.name = "mobility";
+            spec.forces = forceList("measure.scan-forces", config_.scanForces);
+            const auto range = linearResponseScan(sim, law_, spec, *file_);
+            // The ISF route needs an unperturbed main run: then the mobility is measured by the
+            // switch-on protocol; otherwise by the paper's permanent force.
+            if (config_.measuresIsf() || config_.switchOnForce > 0.0)
+                settle(range, "measure.switch-on-force", config_.switchOnForce, measured.switchOnForce);
+            else
+                settle(range, "measure.probe-force", config_.probeForce, measured.probeForce);
+        }
+        if (!config_.isfScanForces.empty()) {
+            spec.name = "isf";
+            spec.forces = forceList("measure.isf-scan-forces", config_.isfScanForces);
+            spec.wavenumber = observe::commensurateWavenumber(isfMode(config_, sim), sim.box().length().z());
+            const auto range = linearResponseScan(sim, law_, spec, *file_);
+            settle(range, "measure.isf-force", config_.isfForce, measured.isfForce);
+        }
     }
 
     /// One row of the error-against-run-time table: the Einstein estimates on a prefix of the run.

@@ -2,11 +2,13 @@
 /// ShearMdConfig: option description, scene-file parsing and validation.
 #include "shear_md_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -66,6 +68,10 @@ const std::vector<Key>& keyTable()
         {"measure.isf-force", "N", ">= 0 (0: none); not together with measure.probe-force"},
         {"measure.isf-n", "", ">= 0 (0: the peak of S(k_z) over commensurate k)"},
         {"measure.isf-realisations", "", ">= 2"},
+        {"measure.scan-forces", "N", "empty, or >= 2 comma-separated forces > 0"},
+        {"measure.isf-scan-forces", "N", "empty, or >= 2 comma-separated forces > 0"},
+        {"measure.scan-realisations", "", ">= 2"},
+        {"measure.scan-lag", "s", ">= 0 (0: measure.max-lag)"},
         {"neighbor.skin", "m", "> 0"},
         {"output.samples", "", ">= 10"},
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
@@ -141,6 +147,10 @@ po::options_description describe(ShearMdConfig& c)
     key("measure.isf-force", &c.isfForce, "force amplitude f_k of the ISF perturbation -f_k eps sin(k z)");
     key("measure.isf-n", &c.isfMode, "wave number index n of k = 2 pi n / L_z");
     key("measure.isf-realisations", &c.isfRealisations, "number of ISF switch-on realisations");
+    key("measure.scan-forces", &c.scanForces, "forces of the mobility linear-response scan; the largest linear one is used unless a force is given");
+    key("measure.isf-scan-forces", &c.isfScanForces, "amplitudes of the ISF linear-response scan; the largest linear one is used unless measure.isf-force is given");
+    key("measure.scan-realisations", &c.scanRealisations, "switch-on origins per force of a scan");
+    key("measure.scan-lag", &c.scanLag, "duration of each scan realisation; the response R(t)/f is compared at its end");
     key("neighbor.skin", &c.skin, "Verlet-list skin");
     key("output.samples", &c.samples, "observations during the shear");
     key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
@@ -222,8 +232,12 @@ void validate(const ShearMdConfig& c)
     require(c.isfForce >= 0.0 && std::isfinite(c.isfForce), "measure.isf-force", c.isfForce);
     require(c.isfMode >= 0, "measure.isf-n", c.isfMode);
     require(c.isfRealisations >= 2, "measure.isf-realisations", c.isfRealisations);
-    if (c.isfForce > 0.0 && c.probeForce > 0.0)
-        throw core::InputError("measure.isf-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
+    require(c.scanRealisations >= 2, "measure.scan-realisations", c.scanRealisations);
+    require(c.scanLag >= 0.0 && std::isfinite(c.scanLag), "measure.scan-lag", c.scanLag);
+    if (!c.scanForces.empty()) forceList("measure.scan-forces", c.scanForces);
+    if (!c.isfScanForces.empty()) forceList("measure.isf-scan-forces", c.isfScanForces);
+    if (c.measuresIsf() && c.probeForce > 0.0)
+        throw core::InputError("measure.isf-force (or isf-scan-forces) needs an unperturbed main run: it cannot be combined with measure.probe-force");
     if (c.switchOnForce > 0.0 && c.probeForce > 0.0)
         throw core::InputError("measure.switch-on-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
     if (c.resume && c.measuresMsd())
@@ -241,6 +255,29 @@ void validate(const ShearMdConfig& c)
         throw core::InputError("--out = '" + c.out + "': the directory '" + outDir.string() + "' does not exist");
     if (c.resume && !std::filesystem::is_regular_file(c.out + ".checkpoint.h5"))
         throw core::InputError("--resume: no checkpoint '" + c.out + ".checkpoint.h5' to continue from");
+}
+
+std::vector<double> forceList(const char* key, const std::string& text)
+{
+    std::vector<double> forces;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        std::size_t used = 0;
+        double f = std::numeric_limits<double>::quiet_NaN();
+        try {
+            f = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos || !(f > 0.0) || !std::isfinite(f))
+            throw core::InputError(std::string(key) + " = '" + text + "': '" + item + "' is not a force > 0; allowed: " +
+                                   keyOf(key).allowed);
+        forces.push_back(f);
+    }
+    if (forces.size() < 2)
+        throw core::InputError(std::string(key) + " = '" + text + "'; allowed: " + keyOf(key).allowed);
+    std::sort(forces.begin(), forces.end());
+    return forces;
 }
 
 std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfig& c)

@@ -51,12 +51,21 @@ struct ShearMdConfig {
     double isfForce = 0.0;        ///< measure.isf-force f_k [N]: ISF route, force −f_k ε sin(kz) on replicas (0 = none)
     int isfMode = 0;              ///< measure.isf-n: k = 2πn/L_z (0 = the S(k) peak)
     int isfRealisations = 20;     ///< measure.isf-realisations
+    std::string scanForces;       ///< measure.scan-forces: "f1,f2,..." [N], mobility linearity scan (empty = none)
+    std::string isfScanForces;    ///< measure.isf-scan-forces: "f1,f2,..." [N], ISF amplitude scan (empty = none)
+    double scanLag = 0.0;         ///< measure.scan-lag [s]: duration of each scan realisation (0 = measure.max-lag)
+    int scanRealisations = 10;    ///< measure.scan-realisations: switch-on origins per force of a scan
     int samples = 200;            ///< output.samples: observations during the shear
     double snapshotStrain = 0.0;  ///< output.snapshot-strain: strain between snapshots (0 = first and last only)
     std::string xyz;              ///< output.xyz: extended-XYZ file of the final state (optional)
     std::string lammps;           ///< output.lammps: LAMMPS data file of the final state (optional)
 
-    bool measuresMsd() const { return msdFlag == 1 || probeForce > 0.0 || switchOnForce > 0.0 || isfForce > 0.0; }
+    bool measuresMsd() const
+    {
+        return msdFlag == 1 || probeForce > 0.0 || switchOnForce > 0.0 || isfForce > 0.0 || !scanForces.empty() ||
+               !isfScanForces.empty();
+    }
+    bool measuresIsf() const { return isfForce > 0.0 || !isfScanForces.empty(); }
     bool prepareStage() const { return stages.find("prepare") != std::string::npos; }
     bool shearStage() const { return stages.find("shear") != std::string::npos; }
 };
@@ -71,6 +80,10 @@ ShearMdConfig parse(int argc, const char* const argv[]);
 
 /// Checks ranges that the option parser cannot; throws core::InputError naming the key.
 void validate(const ShearMdConfig& config);
+
+/// The forces of a scan key ("f1,f2,..." in N), ascending.
+/// @throws core::InputError naming `key` unless there are >= 2 finite forces > 0
+std::vector<double> forceList(const char* key, const std::string& text);
 
 /// Every resolved key = value (scene keys only), for the output file and the summary.
 std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfig& config);

@@ -27,7 +27,10 @@ LinearRange detectLinearRange(std::vector<ResponseAtForce> scan, double sigmas, 
             const double meanError = std::sqrt(1.0 / weightSum);
             const double deviation = std::abs(point.response - mean);
             const double combined = std::sqrt(point.error * point.error + meanError * meanError);
-            if (deviation > sigmas * combined || deviation > tolerance * std::abs(mean)) closed = true;
+            // Non-linear only if the deviation is both significant and larger than the
+            // tolerance: a noisy small force cannot be judged to 5%, and a 1% curvature that
+            // is resolved is still linear response for the paper's purpose.
+            if (deviation > sigmas * combined && deviation > tolerance * std::abs(mean)) closed = true;
         }
         if (closed) {
             out.rejected.push_back(point.force);
