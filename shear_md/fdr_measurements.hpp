@@ -75,7 +75,7 @@ public:
         if (config.isfForce > 0.0) {
             isfN_ = isfMode(config, sim);
             const double k = observe::commensurateWavenumber(isfN_, sim.box().length().z());
-            scattering_.emplace(k, lags, std::max<Index>(1, lags / 20));
+            scattering_.emplace(k, lags, std::max<Index>(1, lags / 20), sim.particles().species);
             const Index spacing = std::max<Index>(1, (totalSamples - lags) / config.isfRealisations);
             isfResponse_.emplace(law, config.isfForce, lags, spacing, config.isfRealisations,
                                 config.chargeSeed + 1000003, k);
@@ -84,6 +84,22 @@ public:
 
     /// Time between samples [s].
     double sampleTime() const { return sampleTime_; }
+
+    /// D_z, χ_z, T_eff of all particles from the data so far, for the error-against-run-time
+    /// table: χ_z from the permanent probe, or else from the switch-on realisations completed.
+    /// @throws core::InputError while the run is shorter than the fit window
+    core::observe::EinsteinEstimate estimateSoFar() const
+    {
+        auto est = einstein_->estimate(core::observe::kAll, sampleTime_, config_.fitFrom);
+        if (!einstein_->hasProbe() && switchOn_ && switchOn_->completed() >= 2) {
+            const auto s = switchOnEstimate(core::observe::kAll, est);
+            est.mobility = s.mobility;
+            est.mobilityError = s.mobilityError;
+            est.temperature = s.temperature;
+            est.temperatureError = s.temperatureError;
+        }
+        return est;
+    }
     const core::observe::EinsteinMeasurement* einstein() const { return einstein_ ? &*einstein_ : nullptr; }
 
     /// Advances the replicas by one step (after the main run's step).
@@ -117,6 +133,23 @@ public:
     }
 
 private:
+    /// `unperturbed` (D_z of the main run) with χ_z and T_eff of the switch-on realisations: AD
+    /// fitted on the same window as the MSD, errors from the spread of the slopes over realisations
+    /// (the fit error of the mean curve would understate it several times: its lags are correlated).
+    core::observe::EinsteinEstimate switchOnEstimate(int species, core::observe::EinsteinEstimate unperturbed) const
+    {
+        const auto c = einstein_->curves(species, sampleTime_);
+        const double hi = c.lagTime[c.lagTime.size() - 1];
+        const auto fitAd = core::observe::slopeOverRealisations(c.lagTime, switchOn_->realisations(species),
+                                                                config_.fitFrom * hi, hi);
+        auto& e = unperturbed;
+        e.mobility = fitAd.slope / switchOn_->force();
+        e.mobilityError = fitAd.slopeError / switchOn_->force();
+        e.temperature = e.diffusion / e.mobility;
+        e.temperatureError = std::abs(e.temperature) * std::hypot(e.diffusionError / e.diffusion, e.mobilityError / e.mobility);
+        return e;
+    }
+
     /// χ_z and T_eff of the switch-on protocol: AD(t) from the replicas against the MSD of the
     /// unperturbed run, both fitted on the same window; written beside the Einstein results.
     void reportSwitchOn(core::io::H5File& file, const core::SwitchOnResponse<Law>& r,
@@ -131,17 +164,11 @@ private:
             return;
         }
         for (int k = 0; k < 3; ++k) {
-            const auto c = e.curves(species[k], sampleTime);
+            const auto est = switchOnEstimate(species[k], e.estimate(species[k], sampleTime, config_.fitFrom));
+            const double chi = est.mobility, chiErr = est.mobilityError;
+            const double teff = est.temperature, teffErr = est.temperatureError;
             const Eigen::VectorXd ad = r.mean(species[k]);
             const Eigen::VectorXd adErr = r.standardError(species[k]);
-            const double lo = config_.fitFrom * c.lagTime[c.lagTime.size() - 1];
-            const double hi = c.lagTime[c.lagTime.size() - 1];
-            const auto fitAd = observe::fitLine(c.lagTime, ad, adErr, lo, hi);
-            const auto est = e.estimate(species[k], sampleTime, config_.fitFrom);
-            const double chi = fitAd.slope / r.force();
-            const double chiErr = fitAd.slopeError / r.force();
-            const double teff = est.diffusion / chi;
-            const double teffErr = std::abs(teff) * std::hypot(est.diffusionError / est.diffusion, chiErr / chi);
             writeResult(file, std::string(names[k]) + "/chi_z_switch_on", chi, chiErr, "s kg-1",
                         "mobility from the switch-on response (error from realisations, fit)");
             writeResult(file, std::string(names[k]) + "/T_eff_switch_on", teff, teffErr, "J",
@@ -173,37 +200,42 @@ private:
             std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
             return;
         }
-        const Eigen::VectorXd f = fs.mean();
-        const Eigen::VectorXd chi = (k / r.force()) * r.mean(observe::kAll);
-        const Eigen::VectorXd chiErr = (k / r.force()) * r.standardError(observe::kAll);
+        const char* names[] = {"all", "large", "small"};
+        const int species[] = {observe::kAll, kLarge, kSmall};
         const auto lagTime = e.curves(observe::kAll, sampleTime).lagTime;
         const Index last = lagTime.size() - 1;
         const auto first = static_cast<Index>(std::floor(config_.fitFrom * static_cast<double>(last)));
         const Index count = last - first + 1;
-        const Eigen::VectorXd x = f.segment(first, count);
-        const Eigen::VectorXd y = chi.segment(first, count);
-        const Eigen::VectorXd sy = chiErr.segment(first, count);
-        double teff = std::numeric_limits<double>::quiet_NaN();
-        double teffErr = teff;
-        try {
-            const auto fit = observe::fitLine(x, y, sy, x.minCoeff(), x.maxCoeff());
-            teff = -0.5 / fit.slope;
-            teffErr = std::abs(teff) * fit.slopeError / std::abs(fit.slope);
-        } catch (const InputError&) {
-            // too few points on the late branch
+        for (int s = 0; s < 3; ++s) {
+            const Eigen::VectorXd f = fs.mean(species[s]);
+            const Eigen::VectorXd chi = (k / r.force()) * r.mean(species[s]);
+            const Eigen::VectorXd chiErr = (k / r.force()) * r.standardError(species[s]);
+            const Eigen::VectorXd x = f.segment(first, count);
+            double teff = std::numeric_limits<double>::quiet_NaN();
+            double teffErr = teff;
+            try {
+                // The slope of each realisation against the common F_s; the error from their spread.
+                const Eigen::MatrixXd rows = (k / r.force()) * r.realisations(species[s]).middleCols(first, count);
+                const auto fit = observe::slopeOverRealisations(x, rows, x.minCoeff(), x.maxCoeff());
+                teff = -0.5 / fit.slope;
+                teffErr = std::abs(teff) * fit.slopeError / std::abs(fit.slope);
+            } catch (const InputError&) {
+                // too few points on the late branch
+            }
+            std::cout << "  " << std::left << std::setw(6) << names[s] << std::right << "T_eff (ISF, parametric slope) = "
+                      << std::setprecision(4) << teff << " +- " << std::setprecision(2) << teffErr
+                      << " J   (F_s(k, t_max) = " << std::setprecision(3) << f[last] << ")\n";
+            writeResult(file, std::string(names[s]) + "/T_eff_isf", teff, teffErr, "J",
+                        "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
+            const std::string curves = std::string("/curves/") + names[s];
+            const io::Shape shape{static_cast<Index>(f.size())};
+            const auto span = [](const Eigen::VectorXd& v) { return std::span<const double>(v.data(), static_cast<std::size_t>(v.size())); };
+            file.writeDataset(curves + "/fs_k", span(f), shape, "1", "self-intermediate scattering function F_s(k, t) along z");
+            file.writeDataset(curves + "/chi_k", span(chi), shape, "J-1", "ISF response chi_k(t) per unit energy amplitude f_k/k");
+            file.writeDataset(curves + "/chi_k_err", span(chiErr), shape, "J-1", "standard error over realisations");
+            file.setAttribute(curves + "/fs_k", "wavenumber", k);
+            file.setAttribute(curves + "/fs_k", "n", static_cast<std::int64_t>(isfN_));
         }
-        std::cout << "  T_eff (ISF, parametric slope) = " << std::setprecision(4) << teff << " +- " << std::setprecision(2)
-                  << teffErr << " J   (F_s(k, t_max) = " << std::setprecision(3) << f[last] << ")\n";
-        writeResult(file, "all/T_eff_isf", teff, teffErr, "J", "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
-        const io::Shape shape{static_cast<Index>(f.size())};
-        file.writeDataset("/curves/all/fs_k", std::span<const double>(f.data(), static_cast<std::size_t>(f.size())), shape, "1",
-                            "self-intermediate scattering function F_s(k, t) along z");
-        file.writeDataset("/curves/all/chi_k", std::span<const double>(chi.data(), static_cast<std::size_t>(chi.size())), shape,
-                            "J-1", "ISF response chi_k(t) per unit energy amplitude f_k/k");
-        file.writeDataset("/curves/all/chi_k_err", std::span<const double>(chiErr.data(), static_cast<std::size_t>(chiErr.size())),
-                            shape, "J-1", "standard error over realisations");
-        file.setAttribute("/curves/all/fs_k", "wavenumber", k);
-        file.setAttribute("/curves/all/fs_k", "n", static_cast<std::int64_t>(isfN_));
     }
 
     /// D_z, χ_z and T_eff per species: printed with the paper's dimensionless groups and written

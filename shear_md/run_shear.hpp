@@ -264,7 +264,6 @@ private:
         ShearMdConfig measured = config_;
         if (!counters) chooseForces(sim, steps, every, measured);
         FdrMeasurements<Law> fdr(measured, law_, sim, steps, every);
-        const double sampleTime = fdr.sampleTime();
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
         for (int k = 0; k < ShearObservables::kCount; ++k)
@@ -294,7 +293,7 @@ private:
             }
             if (!observe) continue;
             fdr.sample(sim);
-            recordPrefix(s, steps, every, sim, fdr.einstein(), sampleTime, shearStart);
+            recordPrefix(s, steps, every, sim, fdr, shearStart);
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
                 p.contactPressure(),
@@ -393,11 +392,10 @@ private:
         core::observe::EinsteinEstimate einstein;
     };
 
-    /// At 1/16, 1/8, … 1 of the run, keeps the Einstein estimates of the data so far (the shear
+    /// At 1/16, 1/8, 1/4, 3/8, 1/2, 3/4 and 1 of the run, keeps the Einstein estimates of the data so far (the shear
     /// stress is re-estimated from its series at the end).
     void recordPrefix(core::Index s, core::Index steps, core::Index every, core::Simulation<Law>& sim,
-                      const core::observe::EinsteinMeasurement* einstein, double sampleTime,
-                      std::chrono::steady_clock::time_point start)
+                      const FdrMeasurements<Law>& fdr, std::chrono::steady_clock::time_point start)
     {
         // Observations come every `every` steps: a prefix is taken at the last one before its end.
         const double fraction = static_cast<double>(s + every) / static_cast<double>(steps);
@@ -406,9 +404,9 @@ private:
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.box().strain(), {}};
         const double nan = std::numeric_limits<double>::quiet_NaN();
         row.einstein = {nan, nan, nan, nan, nan, nan, nan, nan};
-        if (einstein) {
+        if (fdr.einstein()) {
             try {
-                row.einstein = einstein->estimate(core::observe::kAll, sampleTime, config_.fitFrom);
+                row.einstein = fdr.estimateSoFar();
                 // Only block errors are comparable across prefixes: before two blocks are complete
                 // the error is the fit's lower bound, and is left out of the table.
                 if (row.einstein.blocks < 2)
@@ -549,8 +547,8 @@ private:
     std::optional<core::io::H5mdWriter> writer_;
     std::optional<core::SimulationState> start_;
     std::optional<double> preparedPressure_;
-    static constexpr std::size_t kPrefixCount = 5;
-    static constexpr double kPrefixFractions[kPrefixCount] = {0.0625, 0.125, 0.25, 0.5, 1.0};
+    static constexpr std::size_t kPrefixCount = 7;
+    static constexpr double kPrefixFractions[kPrefixCount] = {0.0625, 0.125, 0.25, 0.375, 0.5, 0.75, 1.0};
     std::vector<Prefix> prefixes_;
     double shearStartTime_ = 0.0; ///< simulated time at which the shear stage began [s]
 };

@@ -19,6 +19,7 @@ add_executable(unit_tests
   unit/config_test.cpp
   unit/herschel_bulkley_test.cpp
   unit/linear_response_test.cpp
+  unit/linear_fit_test.cpp
   unit/anchor_state_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
@@ -42,7 +43,7 @@ target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
 target_compile_definitions(physics_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(physics_tests)
-gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 # cli: shear_md as a program — bad inputs (exit code 2, message, no output) and kill -9 + resume.
 add_test(NAME cli.bad_inputs

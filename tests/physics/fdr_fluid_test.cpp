@@ -33,15 +33,15 @@ constexpr double kFriction = 1e7;       // γ [1/s]
 constexpr double kTimeStep = 2e-10;     // s: ω_pair Δt ≈ 0.14 at a collision at 3 thermal speeds
 constexpr Index kStride = 10;           // steps between samples
 constexpr Index kLags = 1000;           // samples per realisation: 2 µs, MSD ≈ 4 d_L²
-// Realisations: 12 here (the CTest budget, T_eff to ~10%); tools/validation/fluid_fdr.sh sets
-// GRANTHERM_FLUID_REALISATIONS for the long study.
+// Realisations: 40 here (the CTest budget: T_eff to ~12% by the spread over realisations);
+// tools/validation/fluid_fdr.sh sets GRANTHERM_FLUID_REALISATIONS for the long study.
 const Index kRealisations = [] {
     const char* env = std::getenv("GRANTHERM_FLUID_REALISATIONS");
-    return env ? std::max<Index>(4, std::atol(env)) : Index{12};
+    return env ? std::max<Index>(4, std::atol(env)) : Index{40};
 }();
 constexpr double kDiameter = 2e-7;      // d_L [m]
-// f d/T = 0.25: the AD signal f χ t against its noise √(MSD/N) per realisation needs it (S/N ≈ 10
-// at 12 realisations); the non-linear correction is O((f d/T)²) and measured by the long study.
+// f d/T = 0.25: the AD signal f χ t against its noise √(MSD/N) per realisation needs it (S/N ≈ 1.3
+// per realisation); the non-linear correction is O((f d/T)²) and measured by the long study.
 constexpr double kForce = 0.25 * kTemperature / kDiameter;
 
 Simulation<FrictionlessHertz> thermalFluid(std::uint64_t seed)
@@ -88,13 +88,16 @@ struct FluidRun {
     core::observe::EinsteinCurves msd;
     core::observe::EinsteinEstimate diffusion;
     Eigen::VectorXd ad, adErr;        // switch-on ⟨εΔz⟩
+    Eigen::MatrixXd adRealisations;   // per realisation
+    Eigen::MatrixXd chiRealisations;  // χ_k per realisation
     Eigen::VectorXd fs, chi, chiErr;  // F_s(k, t), χ_k(t)
     double wavenumber = 0.0;
 };
 
-FluidRun runFluid(std::uint64_t seed, double n, Index realisations)
+FluidRun runFluid(std::uint64_t seed, double n, Index realisations, double shearRate = 0.0)
 {
     auto sim = thermalFluid(seed);
+    sim.setShearRate(shearRate);
     const double k = 2.0 * M_PI * n / sim.box().length().z();
     const Index spacing = kLags / 2;
     core::SwitchOnResponse<FrictionlessHertz> mobility(sim.law(), kForce, kLags, spacing, realisations, seed + 3);
@@ -119,11 +122,27 @@ FluidRun runFluid(std::uint64_t seed, double n, Index realisations)
     out.diffusion = einstein.estimate(core::observe::kAll, sampleTime, 0.5);
     out.ad = mobility.mean(core::observe::kAll);
     out.adErr = mobility.standardError(core::observe::kAll);
+    out.adRealisations = mobility.realisations(core::observe::kAll);
+    out.chiRealisations = (k / kForce) * isf.realisations(core::observe::kAll);
     out.fs = fs.mean();
     out.chi = (k / kForce) * isf.mean(core::observe::kAll);
     out.chiErr = (k / kForce) * isf.standardError(core::observe::kAll);
     out.wavenumber = k;
     return out;
+}
+
+/// T_eff = D_z/χ_z with χ_z from the switch-on AD on the same window as D_z, and its error.
+std::pair<double, double> mobilityTemperature(const FluidRun& run)
+{
+    const double hi = run.msd.lagTime[kLags];
+    const auto fitAd = core::observe::slopeOverRealisations(run.msd.lagTime, run.adRealisations, 0.5 * hi, hi);
+    const double chi = fitAd.slope / kForce;
+    const double chiErr = fitAd.slopeError / kForce;
+    const double teff = run.diffusion.diffusion / chi;
+    const double teffErr = teff * std::hypot(run.diffusion.diffusionError / run.diffusion.diffusion, chiErr / chi);
+    std::cout << "D_z = " << run.diffusion.diffusion << " +- " << run.diffusion.diffusionError << " m^2/s, chi_z = " << chi
+              << " +- " << chiErr << " s/kg, T_eff/T = " << teff / kTemperature << " +- " << teffErr / kTemperature << "\n";
+    return {teff, teffErr};
 }
 
 } // namespace
@@ -136,18 +155,10 @@ TEST(InteractingFluid, MobilityAndIsfRoutesGiveTeffEqualsT)
     // the two species' masses bounds D from above.
     ASSERT_GT(run.msd.msd[kLags], 2.0 * kDiameter * kDiameter) << "not diffusive over the window";
 
-    // Mobility route: χ from the switch-on AD on the same window as D.
-    const double hi = run.msd.lagTime[kLags];
-    const auto fitAd = core::observe::fitLine(run.msd.lagTime, run.ad, run.adErr, 0.5 * hi, hi);
-    const double chi = fitAd.slope / kForce;
-    const double chiErr = fitAd.slopeError / kForce;
-    const double teff = run.diffusion.diffusion / chi;
-    const double teffErr = teff * std::hypot(run.diffusion.diffusionError / run.diffusion.diffusion, chiErr / chi);
-    std::cout << "fluid: D_z = " << run.diffusion.diffusion << " +- " << run.diffusion.diffusionError << " m^2/s, chi_z = " << chi
-              << " +- " << chiErr << " s/kg, T_eff/T = " << teff / kTemperature << " +- " << teffErr / kTemperature << "\n";
-    // 4σ of the propagated error (D from 4 time blocks, χ from 12 realisations) plus the O(f²)
-    // non-linearity, (f d/T)² ≈ 0.25%.
-    EXPECT_NEAR(teff / kTemperature, 1.0, 4.0 * teffErr / kTemperature + 0.0025);
+    const auto [teff, teffErr] = mobilityTemperature(run);
+    // 4σ of the propagated error (D from 4 time blocks, χ from the realisations) plus the O(f²)
+    // non-linearity, (f d/T)² ≈ 6%.
+    EXPECT_NEAR(teff / kTemperature, 1.0, 4.0 * teffErr / kTemperature + 0.06);
     EXPECT_LT(teffErr / kTemperature, 0.15) << "too noisy to test anything";
 
     // The parametric plot: MSD f/(2T AD) = 1 at every time, ballistic ones included.
@@ -155,7 +166,7 @@ TEST(InteractingFluid, MobilityAndIsfRoutesGiveTeffEqualsT)
         const double ratio = run.msd.msd[lag] * kForce / (2.0 * kTemperature * run.ad[lag]);
         const double ratioErr = ratio * std::hypot(run.msd.msdError[lag] / run.msd.msd[lag], run.adErr[lag] / run.ad[lag]);
         std::cout << "  t = " << lag * sampleTime << " s: MSD f/(2T AD) = " << ratio << " +- " << ratioErr << "\n";
-        EXPECT_NEAR(ratio, 1.0, 4.0 * ratioErr + 0.0025) << "lag " << lag;
+        EXPECT_NEAR(ratio, 1.0, 4.0 * ratioErr + 0.06) << "lag " << lag;
     }
 
     // ISF route at k = 2π/L_z: 2Tχ_k = 1 − F_s at all lags, and the parametric slope −1/(2T).
@@ -165,15 +176,13 @@ TEST(InteractingFluid, MobilityAndIsfRoutesGiveTeffEqualsT)
     EXPECT_LE(violation, 1.0);
     EXPECT_LT(run.fs[kLags], 0.5) << "F_s must decay for the test to mean anything";
     // In equilibrium one temperature covers all times: the slope is fitted on the whole curve.
-    const auto fit = core::observe::fitLine(run.fs.segment(1, kLags), run.chi.segment(1, kLags), run.chiErr.segment(1, kLags),
-                                            -1.0, 2.0);
+    const auto fit = core::observe::slopeOverRealisations(run.fs, run.chiRealisations, -1.0, 2.0);
     const double teffIsf = -0.5 / fit.slope;
     const double teffIsfErr = teffIsf * fit.slopeError / std::abs(fit.slope);
     std::cout << "  T_eff(ISF)/T = " << teffIsf / kTemperature << " +- " << teffIsfErr / kTemperature << "\n";
-    // The slope error is the fit's over correlated lags (a lower bound), hence 5σ, plus the
-    // O(h²) non-linearity with h/T ≈ 0.26.
-    EXPECT_NEAR(teffIsf / kTemperature, 1.0, 5.0 * teffIsfErr / kTemperature + 0.07);
-    EXPECT_LT(teffIsfErr / kTemperature, 0.1) << "too noisy to test anything";
+    // 4σ of the spread over realisations, plus the O(h²) non-linearity with h/T ≈ 0.26.
+    EXPECT_NEAR(teffIsf / kTemperature, 1.0, 4.0 * teffIsfErr / kTemperature + 0.07);
+    EXPECT_LT(teffIsfErr / kTemperature, 0.3) << "too noisy to test anything";
 }
 
 TEST(InteractingFluid, IsfRelationFailsVisiblyForANonCommensurateWavenumber)
@@ -209,4 +218,16 @@ TEST(InteractingFluid, UnbalancedChargesBreakTheEinsteinRelation)
               << ", chi_z m gamma = " << e.mobility * meanMass * kFriction << "\n";
     EXPECT_LT(e.temperature / kTemperature, 1.0 - 5.0 * e.temperatureError / kTemperature);
     EXPECT_LT(e.temperature / kTemperature, 0.9);
+}
+
+TEST(InteractingFluid, GentleShearKeepsTeffEqualsT)
+{
+    // The Berthier–Barrat limit (physics.md §10 item 10): Lees–Edwards shear at γ̇ τ_α ≈ 0.05
+    // (τ_α ≈ d_L²/D ≈ 1.7 µs), the bath acting on the peculiar velocities: T_eff → T by the
+    // mobility route and 2Tχ_k = 1 − F_s, with the same bounds as at rest.
+    const FluidRun run = runFluid(104, 1.0, kRealisations, 3e4);
+    const auto [teff, teffErr] = mobilityTemperature(run);
+    EXPECT_NEAR(teff / kTemperature, 1.0, 4.0 * teffErr / kTemperature + 0.06);
+    EXPECT_LT(teffErr / kTemperature, 0.15) << "too noisy to test anything";
+    EXPECT_LE(isfViolation(run.fs, run.chi, run.chiErr), 1.0);
 }

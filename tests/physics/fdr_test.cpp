@@ -225,7 +225,7 @@ TEST(IsfRelation, FreeLangevinParticlesGiveTwoTChiEqualsOneMinusFs)
     const double force = 1e-2 * k * kTemperature; // h = f/k = 0.01 T: linear
     constexpr Index kLags = 100;
     core::SwitchOnResponse<FrictionlessHertz> response(sim.law(), force, kLags, kLags, 4, 63, k);
-    core::observe::SelfScattering fs(k, kLags, 5);
+    core::observe::SelfScattering fs(k, kLags, 5, sim.particles().species);
     core::observe::EinsteinMeasurement msd(sim.particles(), Eigen::VectorXd(), 0.0, kLags, 5);
     for (Index s = 0; s < 5 * kLags * kStride; ++s) {
         sim.step();
@@ -258,4 +258,11 @@ TEST(IsfRelation, FreeLangevinParticlesGiveTwoTChiEqualsOneMinusFs)
     }
     // The decay must be substantial for the test to mean anything.
     EXPECT_LT(fsMean[kLags], 0.6);
+    // Per species (equal masses here, so both follow the same Gaussian), and they average to all.
+    for (const int species : {core::kSmall, core::kLarge}) {
+        const Eigen::VectorXd fsSpecies = fs.mean(species);
+        const auto c = msd.curves(species, kStride * kTimeStep);
+        EXPECT_NEAR(fsSpecies[kLags], std::exp(-0.5 * k * k * c.msd[kLags]), 0.03) << "species " << species;
+    }
+    EXPECT_NEAR(0.5 * (fs.mean(core::kSmall)[kLags] + fs.mean(core::kLarge)[kLags]), fsMean[kLags], 1e-12);
 }

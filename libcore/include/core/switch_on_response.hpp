@@ -7,6 +7,7 @@
 #include "core/simulation.hpp"
 #include "core/observe/thermo.hpp"
 
+#include <array>
 #include <list>
 #include <vector>
 
@@ -72,6 +73,14 @@ public:
         Eigen::VectorXd var = (sumSquares_[slot(species)] / n - m.cwiseAbs2()) * (n / std::max(n - 1.0, 1.0));
         return (var.cwiseMax(0.0) / n).cwiseSqrt();
     }
+    /// The response of each completed realisation (rows) per lag (columns), for errors of any
+    /// statistic from the spread over realisations.
+    Eigen::MatrixXd realisations(int species) const
+    {
+        Eigen::MatrixXd out(completed_, lags_ + 1);
+        for (Index r = 0; r < completed_; ++r) out.row(r) = finished_[static_cast<std::size_t>(r)][slot(species)].transpose();
+        return out;
+    }
     Index completed() const { return completed_; }
     double force() const { return force_; }
 
@@ -132,6 +141,7 @@ private:
 
     void finish(const Replica& r)
     {
+        finished_.push_back({r.response[0], r.response[1], r.response[2]});
         for (std::size_t k = 0; k < 3; ++k) {
             sum_[k] += r.response[k];
             sumSquares_[k] += r.response[k].cwiseAbs2();
@@ -152,6 +162,7 @@ private:
     std::list<Replica> active_;
     std::vector<Eigen::VectorXd> sum_;
     std::vector<Eigen::VectorXd> sumSquares_;
+    std::vector<std::array<Eigen::VectorXd, 3>> finished_; ///< per completed realisation, per species slot
 };
 
 } // namespace core

@@ -44,4 +44,18 @@ LinearFit fitLine(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eige
     return fit;
 }
 
+SlopeEstimate slopeOverRealisations(const Eigen::VectorXd& x, const Eigen::MatrixXd& rows, double lo, double hi)
+{
+    if (rows.rows() < 2) throw InputError("a slope over realisations needs at least 2 realisations");
+    const Eigen::VectorXd unit = Eigen::VectorXd::Ones(x.size());
+    Eigen::VectorXd slopes(rows.rows());
+    for (Index r = 0; r < rows.rows(); ++r) slopes[r] = fitLine(x, rows.row(r).transpose(), unit, lo, hi).slope;
+    SlopeEstimate out;
+    out.realisations = rows.rows();
+    out.slope = slopes.mean();
+    const double n = static_cast<double>(rows.rows());
+    out.slopeError = std::sqrt((slopes.array() - out.slope).square().sum() / (n - 1.0) / n);
+    return out;
+}
+
 } // namespace core::observe

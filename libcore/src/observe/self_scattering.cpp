@@ -2,8 +2,11 @@
 /// Self-intermediate scattering function and S(k) along z.
 #include "core/observe/self_scattering.hpp"
 
+#include "core/types.hpp"
+
 #include <cmath>
 #include <complex>
+#include <utility>
 
 namespace core::observe {
 
@@ -39,9 +42,9 @@ int structureFactorPeak(const Eigen::MatrixXd& zSamples, double boxLengthZ, int 
     return best;
 }
 
-SelfScattering::SelfScattering(double wavenumber, Index maxLag, Index originStride)
-    : k_(wavenumber), maxLag_(maxLag), stride_(originStride), sum_(Eigen::VectorXd::Zero(maxLag + 1)),
-      count_(Eigen::Matrix<Index, Eigen::Dynamic, 1>::Zero(maxLag + 1))
+SelfScattering::SelfScattering(double wavenumber, Index maxLag, Index originStride, Eigen::VectorXi species)
+    : k_(wavenumber), maxLag_(maxLag), stride_(originStride), species_(std::move(species)),
+      sum_(Eigen::MatrixXd::Zero(maxLag + 1, 3)), count_(Eigen::Matrix<Index, Eigen::Dynamic, 1>::Zero(maxLag + 1))
 {
 }
 
@@ -50,21 +53,33 @@ void SelfScattering::add(const Eigen::VectorXd& z)
     const Eigen::VectorXd cosine = (k_ * z).array().cos().matrix();
     const Eigen::VectorXd sine = (k_ * z).array().sin().matrix();
     if (samples_ % stride_ == 0) origins_.push_back({cosine, sine, samples_});
-    const double inverseN = 1.0 / static_cast<double>(z.size());
+    const auto n = static_cast<double>(z.size());
+    Index small = 0;
+    for (Index p = 0; p < species_.size(); ++p) small += species_[p] == kSmall ? 1 : 0;
     for (const Origin& o : origins_) {
         const Index lag = samples_ - o.start;
-        sum_[lag] += inverseN * (cosine.dot(o.cosine) + sine.dot(o.sine));
+        const Eigen::VectorXd overlap = cosine.cwiseProduct(o.cosine) + sine.cwiseProduct(o.sine);
+        sum_(lag, 0) += overlap.sum() / n;
+        if (species_.size() == z.size()) {
+            double sumSmall = 0.0;
+            for (Index p = 0; p < z.size(); ++p) sumSmall += species_[p] == kSmall ? overlap[p] : 0.0;
+            if (small > 0) sum_(lag, 1) += sumSmall / static_cast<double>(small);
+            if (small < z.size()) sum_(lag, 2) += (overlap.sum() - sumSmall) / (n - static_cast<double>(small));
+        }
         ++count_[lag];
     }
     while (!origins_.empty() && samples_ - origins_.front().start >= maxLag_) origins_.pop_front();
     ++samples_;
 }
 
-Eigen::VectorXd SelfScattering::mean() const
+Eigen::VectorXd SelfScattering::mean(int species) const
 {
+    if (species != -1 && species_.size() == 0)
+        throw InputError("SelfScattering::mean: per-species F_s needs the species at construction");
+    const Index column = species == -1 ? 0 : (species == kSmall ? 1 : 2);
     Eigen::VectorXd out(maxLag_ + 1);
     for (Index l = 0; l <= maxLag_; ++l)
-        out[l] = count_[l] > 0 ? sum_[l] / static_cast<double>(count_[l]) : std::nan("");
+        out[l] = count_[l] > 0 ? sum_(l, column) / static_cast<double>(count_[l]) : std::nan("");
     return out;
 }
 

@@ -25,4 +25,17 @@ struct LinearFit {
 LinearFit fitLine(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma,
                   double lo, double hi);
 
+/// Mean slope over independent realisations and its standard error from their spread.
+struct SlopeEstimate {
+    double slope = 0.0;
+    double slopeError = 0.0;
+    Index realisations = 0;
+};
+
+/// Fits each row of `rows` (one realisation, against x) by an unweighted line on lo ≤ x ≤ hi and
+/// returns the mean slope with the standard error of the mean over rows: an honest error, unlike
+/// the fit error of the mean curve, whose lags are correlated.
+/// @throws InputError with fewer than 2 rows or fewer than 3 points in the window
+SlopeEstimate slopeOverRealisations(const Eigen::VectorXd& x, const Eigen::MatrixXd& rows, double lo, double hi);
+
 } // namespace core::observe

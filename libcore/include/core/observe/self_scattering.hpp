@@ -21,12 +21,13 @@ int structureFactorPeak(const Eigen::MatrixXd& zSamples, double boxLengthZ, int 
 
 /// F_s(k, t) = ⟨(1/N) Σ cos(k Δz_i)⟩ over time origins every `originStride` samples, per lag
 /// 0..maxLag, with cos kΔz = cos kz cos kz₀ + sin kz sin kz₀, so only cos and sin of each kept
-/// origin are stored (z may be wrapped: k is commensurate).
+/// origin are stored (z may be wrapped: k is commensurate). With `species`, also per species.
 class SelfScattering {
 public:
-    SelfScattering(double wavenumber, Index maxLag, Index originStride);
+    SelfScattering(double wavenumber, Index maxLag, Index originStride, Eigen::VectorXi species = {});
     void add(const Eigen::VectorXd& z);
-    Eigen::VectorXd mean() const;
+    /// F_s of `species` (kAll, or kSmall / kLarge when species were given).
+    Eigen::VectorXd mean(int species = -1) const;
     Index origins(Index lag) const { return count_[lag]; }
     double wavenumber() const { return k_; }
 
@@ -34,13 +35,14 @@ private:
     double k_;
     Index maxLag_;
     Index stride_;
+    Eigen::VectorXi species_;
     Index samples_ = 0;
     struct Origin {
         Eigen::VectorXd cosine, sine;
         Index start;
     };
     std::deque<Origin> origins_;
-    Eigen::VectorXd sum_;
+    Eigen::MatrixXd sum_; ///< lag × (all, small, large): Σ over origins of the species mean
     Eigen::Matrix<Index, Eigen::Dynamic, 1> count_;
 };
 
