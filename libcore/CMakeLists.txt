@@ -22,6 +22,7 @@ add_library(core STATIC
   src/io/h5md_writer.cpp
   src/io/extxyz.cpp
   src/io/checkpoint.cpp
+  src/io/h5_state_archive.cpp
   src/prepare/packing.cpp
 )
 add_library(grantherm::core ALIAS core)

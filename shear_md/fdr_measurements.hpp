@@ -7,6 +7,7 @@
 #include "shear_md_config.hpp"
 
 #include "core/io/h5_file.hpp"
+#include "core/io/h5_state_archive.hpp"
 #include "core/observe/einstein.hpp"
 #include "core/observe/linear_fit.hpp"
 #include "core/observe/self_scattering.hpp"
@@ -101,6 +102,29 @@ public:
         return est;
     }
     const core::observe::EinsteinMeasurement* einstein() const { return einstein_ ? &*einstein_ : nullptr; }
+
+    /// n of the ISF wavenumber in use (0 without the ISF route), for the checkpoint.
+    int isfN() const { return isfN_; }
+
+    /// Checkpoints every correlator and replica under `group` of `file`.
+    void save(core::io::H5File& file, const std::string& group) const
+    {
+        core::io::H5StateArchive archive(file, group);
+        if (einstein_) einstein_->save(archive, "einstein/");
+        if (switchOn_) switchOn_->save(archive, "switch_on/");
+        if (scattering_) scattering_->save(archive, "scattering/");
+        if (isfResponse_) isfResponse_->save(archive, "isf/");
+    }
+
+    /// Restores what save() wrote, into measurements set up with the same configuration.
+    void load(const core::io::H5File& file, const std::string& group, int threads)
+    {
+        const core::io::H5StateArchive archive(file, group);
+        if (einstein_) einstein_->load(archive, "einstein/");
+        if (switchOn_) switchOn_->load(archive, "switch_on/", threads);
+        if (scattering_) scattering_->load(archive, "scattering/");
+        if (isfResponse_) isfResponse_->load(archive, "isf/", threads);
+    }
 
     /// Advances the replicas by one step (after the main run's step).
     void step()

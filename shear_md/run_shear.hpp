@@ -13,6 +13,7 @@
 #include "core/io/checkpoint.hpp"
 #include "core/io/extxyz.hpp"
 #include "core/io/h5_file.hpp"
+#include "core/io/h5_state_archive.hpp"
 #include "core/io/h5md_writer.hpp"
 #include "core/io/lammps_data.hpp"
 #include "core/observe/block_average.hpp"
@@ -262,8 +263,21 @@ private:
         // What the scene asks to measure along z (nothing: no charges, no correlators, no replicas),
         // with the forces a linear-response scan chooses.
         ShearMdConfig measured = config_;
-        if (!counters) chooseForces(sim, steps, every, measured);
+        if (counters) {
+            // The forces a scan chose and the ISF wavenumber, as they were before the kill.
+            measured.probeForce = counters->at("probe_force");
+            measured.switchOnForce = counters->at("switch_on_force");
+            measured.isfForce = counters->at("isf_force");
+            measured.isfMode = static_cast<int>(counters->at("isf_n"));
+        } else {
+            chooseForces(sim, steps, every, measured);
+        }
         FdrMeasurements<Law> fdr(measured, law_, sim, steps, every);
+        if (counters) {
+            const io::H5File checkpoint = io::H5File::openReadOnly(checkpointPath());
+            fdr.load(checkpoint, "/measurements", config_.threads);
+            loadPrefixes(checkpoint);
+        }
         const Index blockSamples = std::max<Index>(1, config_.samples / 10);
         std::vector<io::Series*> series;
         for (int k = 0; k < ShearObservables::kCount; ++k)
@@ -279,6 +293,7 @@ private:
         if (counters) nextSnapshot = counters->at("next_snapshot_strain");
 
         shearStartTime_ = counters ? counters->at("shear_start_time") : sim.time();
+        wallBefore_ = counters ? counters->at("shear_wall") : 0.0;
         auto lastCheckpoint = std::chrono::steady_clock::now();
         const auto shearStart = lastCheckpoint;
         const Index firstStep = first;
@@ -319,7 +334,14 @@ private:
                                         {{"stage", 1.0}, {"step_in_stage", static_cast<double>(s)},
                                          {"shear_rate", rate}, {"steps", static_cast<double>(steps)},
                                          {"every", static_cast<double>(every)}, {"next_snapshot_strain", nextSnapshot},
-                                         {"shear_start_time", shearStartTime_}});
+                                         {"shear_start_time", shearStartTime_}, {"probe_force", measured.probeForce},
+                                         {"switch_on_force", measured.switchOnForce}, {"isf_force", measured.isfForce},
+                                         {"isf_n", static_cast<double>(fdr.isfN())},
+                                         {"shear_wall", wallBefore_ + std::chrono::duration<double>(now - shearStart).count()}},
+                                        [&](io::H5File& file) {
+                                            fdr.save(file, "/measurements");
+                                            savePrefixes(file);
+                                        });
                 lastCheckpoint = std::chrono::steady_clock::now();
             }
             const double wall = std::chrono::duration<double>(now - shearStart).count();
@@ -391,6 +413,36 @@ private:
         double fraction, time, wall, strain;
         core::observe::EinsteinEstimate einstein;
     };
+    static constexpr int kPrefixColumns = 10;
+
+    /// The rows of the table so far, for the checkpoint (wall times are those of the killed run).
+    void savePrefixes(core::io::H5File& file) const
+    {
+        Eigen::MatrixXd rows(static_cast<core::Index>(prefixes_.size()), kPrefixColumns);
+        for (std::size_t k = 0; k < prefixes_.size(); ++k) {
+            const Prefix& p = prefixes_[k];
+            const auto& e = p.einstein;
+            rows.row(static_cast<core::Index>(k)) << p.fraction, p.time, p.wall, p.strain, e.diffusion, e.diffusionError,
+                e.mobility, e.mobilityError, e.temperature, e.temperatureError;
+        }
+        core::io::H5StateArchive(file, "/measurements").put("prefixes", rows);
+    }
+
+    void loadPrefixes(const core::io::H5File& file)
+    {
+        const Eigen::MatrixXd rows = core::io::H5StateArchive(file, "/measurements").get("prefixes");
+        prefixes_.clear();
+        for (core::Index k = 0; k < rows.rows(); ++k) {
+            Prefix p{rows(k, 0), rows(k, 1), rows(k, 2), rows(k, 3), {}};
+            p.einstein.diffusion = rows(k, 4);
+            p.einstein.diffusionError = rows(k, 5);
+            p.einstein.mobility = rows(k, 6);
+            p.einstein.mobilityError = rows(k, 7);
+            p.einstein.temperature = rows(k, 8);
+            p.einstein.temperatureError = rows(k, 9);
+            prefixes_.push_back(p);
+        }
+    }
 
     /// At 1/16, 1/8, 1/4, 3/8, 1/2, 3/4 and 1 of the run, keeps the Einstein estimates of the data so far (the shear
     /// stress is re-estimated from its series at the end).
@@ -401,7 +453,8 @@ private:
         const double fraction = static_cast<double>(s + every) / static_cast<double>(steps);
         if (prefixes_.size() >= kPrefixCount || fraction <= kPrefixFractions[prefixes_.size()]) return;
         Prefix row{kPrefixFractions[prefixes_.size()], sim.time() - shearStartTime_,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.box().strain(), {}};
+                   wallBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                   sim.box().strain(), {}};
         const double nan = std::numeric_limits<double>::quiet_NaN();
         row.einstein = {nan, nan, nan, nan, nan, nan, nan, nan};
         if (fdr.einstein()) {
@@ -551,6 +604,7 @@ private:
     static constexpr double kPrefixFractions[kPrefixCount] = {0.0625, 0.125, 0.25, 0.375, 0.5, 0.75, 1.0};
     std::vector<Prefix> prefixes_;
     double shearStartTime_ = 0.0; ///< simulated time at which the shear stage began [s]
+    double wallBefore_ = 0.0;     ///< wall time of the shear stage before a resume [s]
 };
 
 /// The whole run for one compiled contact law.

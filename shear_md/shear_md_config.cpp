@@ -240,9 +240,6 @@ void validate(const ShearMdConfig& c)
         throw core::InputError("measure.isf-force (or isf-scan-forces) needs an unperturbed main run: it cannot be combined with measure.probe-force");
     if (c.switchOnForce > 0.0 && c.probeForce > 0.0)
         throw core::InputError("measure.switch-on-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
-    if (c.resume && c.measuresMsd())
-        throw core::InputError("--resume with measure.msd or measure.probe-force: the correlators are not "
-                               "checkpointed yet; rerun the measurement from the start");
     require(c.shearRate >= 0.0 && std::isfinite(c.shearRate), "shear.rate", c.shearRate);
     require(c.strain >= 0.0 && std::isfinite(c.strain), "shear.strain", c.strain);
     require(c.drag >= 0.0 && std::isfinite(c.drag), "shear.drag", c.drag);

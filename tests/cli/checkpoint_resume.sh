@@ -29,5 +29,24 @@ for group in /observables /particles /results; do
     h5diff --exclude-path /error_vs_time straight.h5 killed.h5 "$group" > /dev/null || fail "$group differs after kill -9 and resume"
 done
 [ -f killed.h5.checkpoint.h5 ] && fail "the checkpoint was not removed after completion"
-echo "checkpoint test: killed mid-write at checkpoint 3, resumed, bit-identical"
-echo "1 passed, 0 failed"
+
+# A measuring run: MSD correlators, switch-on and ISF replicas (each a whole simulation) are in
+# the checkpoint; killed in the middle, resumed, its results and curves must be bit-identical.
+measure=(--particles.count 200 --packing.phi 0.66 --contact.friction 0 --shear.strain 0.01 --output.samples 64
+         --run.checkpoint-interval 1e-9 --measure.switch-on-force 0.01 --measure.switch-on-realisations 6
+         --measure.isf-force 0.01 --measure.isf-realisations 6)
+"$exe" "${measure[@]}" --out mstraight.h5 > mstraight.log || fail "uninterrupted measuring run failed"
+grep -q "switch-on protocol (6 realisations" mstraight.log || fail "the measuring run completed no realisations"
+GRANTHERM_KILL_DURING_CHECKPOINT=30 "$exe" "${measure[@]}" --out mkilled.h5 > mkilled.log 2>&1
+code=$?
+[ $code -eq 137 ] || fail "the fault-injected measuring run was not killed (exit $code)"
+"$exe" "${measure[@]}" --out mkilled.h5 --resume > mresumed.log || fail "resume of the measuring run failed"
+for group in /observables /results /curves; do
+    h5diff --exclude-path /error_vs_time mstraight.h5 mkilled.h5 "$group" > /dev/null || fail "$group differs after kill -9 and resume of a measuring run"
+done
+# The error-against-run-time table keeps its rows from before the kill (wall times aside).
+for name in fraction time strain T_eff T_eff_err D_z; do
+    h5diff mstraight.h5 mkilled.h5 "/results/error_vs_time/$name" > /dev/null || fail "error_vs_time/$name differs after resume"
+done
+echo "checkpoint test: killed mid-write at checkpoint 3 (and a measuring run at 30), resumed, bit-identical"
+echo "2 passed, 0 failed"

@@ -5,6 +5,7 @@
 
 #include "core/probe_force.hpp"
 #include "core/simulation.hpp"
+#include "core/state_archive.hpp"
 #include "core/observe/thermo.hpp"
 
 #include <array>
@@ -83,6 +84,66 @@ public:
     }
     Index completed() const { return completed_; }
     double force() const { return force_; }
+
+    /// Checkpoints everything under `prefix`: the sums, the completed realisations, and each
+    /// running replica with its whole simulation state, so a resumed run continues bit-identically.
+    void save(StateArchive& archive, const std::string& prefix) const
+    {
+        archive.putScalar(prefix + "samples", static_cast<double>(samples_));
+        archive.putScalar(prefix + "started", static_cast<double>(started_));
+        archive.putScalar(prefix + "completed", static_cast<double>(completed_));
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::string slotName = std::to_string(k);
+            archive.put(prefix + "sum" + slotName, sum_[k]);
+            archive.put(prefix + "sum_squares" + slotName, sumSquares_[k]);
+            Eigen::MatrixXd finished(lags_ + 1, static_cast<Index>(finished_.size()));
+            for (std::size_t r = 0; r < finished_.size(); ++r) finished.col(static_cast<Index>(r)) = finished_[r][k];
+            archive.put(prefix + "finished" + slotName, finished);
+        }
+        archive.putScalar(prefix + "active", static_cast<double>(active_.size()));
+        Index a = 0;
+        for (const Replica& r : active_) {
+            const std::string name = prefix + "replica" + std::to_string(a++) + "/";
+            archive.putState(name + "state", r.sim.state());
+            archive.put(name + "charge", r.charge);
+            archive.put(name + "z_replica0", r.zReplica0);
+            archive.put(name + "z_main0", r.zMain0);
+            Eigen::MatrixXd response(lags_ + 1, 3);
+            for (int k = 0; k < 3; ++k) response.col(k) = r.response[static_cast<std::size_t>(k)];
+            archive.put(name + "response", response);
+            archive.putScalar(name + "lag", static_cast<double>(r.lag));
+        }
+    }
+
+    /// Restores what save() wrote into a response constructed with the same arguments; the
+    /// replicas run with `threads` OpenMP threads.
+    void load(const StateArchive& archive, const std::string& prefix, int threads)
+    {
+        samples_ = archive.getIndex(prefix + "samples");
+        started_ = archive.getIndex(prefix + "started");
+        completed_ = archive.getIndex(prefix + "completed");
+        finished_.assign(static_cast<std::size_t>(completed_), {});
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::string slotName = std::to_string(k);
+            sum_[k] = archive.get(prefix + "sum" + slotName).col(0);
+            sumSquares_[k] = archive.get(prefix + "sum_squares" + slotName).col(0);
+            const Eigen::MatrixXd finished = archive.get(prefix + "finished" + slotName);
+            for (Index r = 0; r < completed_; ++r) finished_[static_cast<std::size_t>(r)][k] = finished.col(r);
+        }
+        active_.clear();
+        const Index active = archive.getIndex(prefix + "active");
+        for (Index a = 0; a < active; ++a) {
+            const std::string name = prefix + "replica" + std::to_string(a) + "/";
+            Replica r{Simulation<Law>::fromState(archive.getState(name + "state"), law_), archive.get(name + "charge").col(0),
+                      archive.get(name + "z_replica0").col(0), archive.get(name + "z_main0").col(0), {},
+                      archive.getIndex(name + "lag")};
+            r.sim.setThreads(threads);
+            r.sim.setProbeForce(ProbeForce{force_, r.charge, wavenumber_});
+            const Eigen::MatrixXd response = archive.get(name + "response");
+            for (int k = 0; k < 3; ++k) r.response.push_back(response.col(k));
+            active_.push_back(std::move(r));
+        }
+    }
 
 private:
     struct Replica {

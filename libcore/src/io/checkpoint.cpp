@@ -26,7 +26,7 @@ Eigen::Matrix3Xd readColumns(const H5File& file, const std::string& path, Index 
 }
 
 /// Fault injection for the checkpoint test: GRANTHERM_KILL_DURING_CHECKPOINT=k kills the process
-/// (SIGKILL, like `kill -9`) half-way through writing the k-th checkpoint of this process.
+/// (SIGKILL, like `kill -9`) half-way through writing the k-th checkpoint file of this process.
 void maybeDieMidWrite()
 {
     static int written = 0;
@@ -59,7 +59,6 @@ void writeState(H5File& file, const std::string& group, const SimulationState& s
         file.writeDataset(group + "/angular_velocity", span(p.angularVelocity), shapeOf(p.angularVelocity), "rad s-1");
         file.writeDataset(group + "/torque", span(p.torque), shapeOf(p.torque), "N m");
     }
-    maybeDieMidWrite();
     const std::vector<double> box{s.box.length().x(), s.box.length().y(), s.box.length().z()};
     file.writeDataset(group + "/box_length", std::span<const double>(box), Shape{3}, "m");
     // The offset is stored as well as the strain: it was folded step by step and cannot be
@@ -95,7 +94,12 @@ void writeState(H5File& file, const std::string& group, const SimulationState& s
         std::vector<std::int64_t> noise(s.noise.begin(), s.noise.end());
         file.writeDataset(group + "/noise_state", std::span<const std::int64_t>(noise), Shape{static_cast<Index>(noise.size())}, "1");
     }
-    for (const auto& [key, value] : counters) file.setAttribute(group, "counter." + key, value);
+    std::vector<std::string> names;
+    for (const auto& [key, value] : counters) {
+        file.setAttribute(group, "counter." + key, value);
+        names.push_back(key);
+    }
+    if (!names.empty()) file.setAttribute(group, "counter_names", names);
 }
 
 SimulationState readState(const H5File& file, const std::string& group, std::map<std::string, double>* counters)
@@ -157,20 +161,21 @@ SimulationState readState(const H5File& file, const std::string& group, std::map
     }
     if (counters) {
         counters->clear();
-        // Counters are the attributes named counter.<key>; the reader asks for the known names.
-        for (const char* key : {"stage", "step_in_stage", "samples", "snapshots", "next_snapshot_strain", "shear_rate",
-                                "steps", "every", "checkpoints", "wall_seconds", "shear_start_time"}) {
-            const std::string name = std::string("counter.") + key;
-            if (file.hasAttribute(group, name)) (*counters)[key] = file.doubleAttribute(group, name);
-        }
+        // Counters are the attributes counter.<key>, for the keys listed in counter_names.
+        if (file.hasAttribute(group, "counter_names"))
+            for (const std::string& key : file.stringVectorAttribute(group, "counter_names"))
+                (*counters)[key] = file.doubleAttribute(group, "counter." + key);
     }
     return s;
 }
 
-void writeCheckpointFile(const std::string& path, const SimulationState& state, const std::map<std::string, double>& counters)
+void writeCheckpointFile(const std::string& path, const SimulationState& state, const std::map<std::string, double>& counters,
+                         const std::function<void(H5File&)>& extra)
 {
     H5File file = H5File::create(path);
     writeState(file, "/checkpoint", state, counters);
+    maybeDieMidWrite();
+    if (extra) extra(file);
     file.commit();
 }
 

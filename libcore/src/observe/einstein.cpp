@@ -58,6 +58,24 @@ EinsteinMeasurement::EinsteinMeasurement(Layout layout, Index nParticles, double
 {
 }
 
+void EinsteinMeasurement::save(StateArchive& archive, const std::string& prefix) const
+{
+    correlator_.save(archive, prefix + "run/");
+    archive.putScalar(prefix + "blocks", static_cast<double>(blocks_.size()));
+    for (std::size_t b = 0; b < blocks_.size(); ++b) blocks_[b].save(archive, prefix + "block" + std::to_string(b) + "/");
+}
+
+void EinsteinMeasurement::load(const StateArchive& archive, const std::string& prefix)
+{
+    correlator_.load(archive, prefix + "run/");
+    const auto count = static_cast<std::size_t>(archive.getIndex(prefix + "blocks"));
+    blocks_.clear();
+    for (std::size_t b = 0; b < count; ++b) {
+        blocks_.emplace_back(correlator_.particleCount(), maxLag_, originStride_, channels_);
+        blocks_.back().load(archive, prefix + "block" + std::to_string(b) + "/");
+    }
+}
+
 void EinsteinMeasurement::add(const ParticleSystem& particles, double boxLengthZ)
 {
     const Eigen::VectorXd z =

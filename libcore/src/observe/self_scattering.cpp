@@ -72,6 +72,38 @@ void SelfScattering::add(const Eigen::VectorXd& z)
     ++samples_;
 }
 
+void SelfScattering::save(StateArchive& archive, const std::string& prefix) const
+{
+    archive.putScalar(prefix + "samples", static_cast<double>(samples_));
+    archive.put(prefix + "sums", sum_);
+    archive.put(prefix + "counts", count_.cast<double>());
+    const auto n = static_cast<Index>(origins_.size());
+    const Index particles = n > 0 ? origins_.front().cosine.size() : 0;
+    Eigen::MatrixXd cosine(particles, n), sine(particles, n), start(1, n);
+    for (Index o = 0; o < n; ++o) {
+        const Origin& origin = origins_[static_cast<std::size_t>(o)];
+        cosine.col(o) = origin.cosine;
+        sine.col(o) = origin.sine;
+        start(0, o) = static_cast<double>(origin.start);
+    }
+    archive.put(prefix + "origin_cos", cosine);
+    archive.put(prefix + "origin_sin", sine);
+    archive.put(prefix + "origin_start", start);
+}
+
+void SelfScattering::load(const StateArchive& archive, const std::string& prefix)
+{
+    samples_ = archive.getIndex(prefix + "samples");
+    sum_ = archive.get(prefix + "sums");
+    count_ = archive.get(prefix + "counts").col(0).cast<Index>();
+    const Eigen::MatrixXd cosine = archive.get(prefix + "origin_cos");
+    const Eigen::MatrixXd sine = archive.get(prefix + "origin_sin");
+    const Eigen::MatrixXd start = archive.get(prefix + "origin_start");
+    origins_.clear();
+    for (Index o = 0; o < start.cols(); ++o)
+        origins_.push_back({cosine.col(o), sine.col(o), static_cast<Index>(start(0, o))});
+}
+
 Eigen::VectorXd SelfScattering::mean(int species) const
 {
     if (species != -1 && species_.size() == 0)

@@ -107,6 +107,29 @@ void DisplacementCorrelator::add(const Eigen::VectorXd& x)
     ++samples_;
 }
 
+void DisplacementCorrelator::save(StateArchive& archive, const std::string& prefix) const
+{
+    archive.put(prefix + "ring", ring_);
+    archive.putScalar(prefix + "samples", static_cast<double>(samples_));
+    archive.putScalar(prefix + "chunk_size", static_cast<double>(chunkSize_));
+    archive.put(prefix + "counts", counts_.cast<double>());
+    for (std::size_t c = 0; c < sums_.size(); ++c) archive.put(prefix + "sums" + std::to_string(c), sums_[c]);
+}
+
+void DisplacementCorrelator::load(const StateArchive& archive, const std::string& prefix)
+{
+    const Eigen::MatrixXd ring = archive.get(prefix + "ring");
+    const Eigen::MatrixXd counts = archive.get(prefix + "counts");
+    require(ring.rows() == ring_.rows() && ring.cols() == ring_.cols() && counts.rows() == counts_.rows() &&
+                counts.cols() == counts_.cols(),
+            "the checkpointed correlator '" + prefix + "' has another shape than this run's");
+    ring_ = ring;
+    counts_ = counts.cast<Index>();
+    samples_ = archive.getIndex(prefix + "samples");
+    chunkSize_ = archive.getIndex(prefix + "chunk_size");
+    for (std::size_t c = 0; c < sums_.size(); ++c) sums_[c] = archive.get(prefix + "sums" + std::to_string(c));
+}
+
 void DisplacementCorrelator::checkChannel(Index channel) const
 {
     require(channel >= 0 && channel < static_cast<Index>(channels_.size()),

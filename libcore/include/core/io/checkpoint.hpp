@@ -5,6 +5,7 @@
 #include "core/io/h5_file.hpp"
 #include "core/simulation.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 
@@ -23,9 +24,11 @@ SimulationState readState(const H5File& file, const std::string& group,
                           std::map<std::string, double>* counters = nullptr);
 
 /// Writes a checkpoint file atomically: to `path`.tmp, then renamed over `path`, so a kill
-/// during the write leaves the previous checkpoint intact.
+/// during the write leaves the previous checkpoint intact. `extra` may add the application's own
+/// groups (e.g. measurement state) before the file is committed.
 void writeCheckpointFile(const std::string& path, const SimulationState& state,
-                         const std::map<std::string, double>& counters);
+                         const std::map<std::string, double>& counters,
+                         const std::function<void(H5File&)>& extra = {});
 
 /// Reads a checkpoint file. @throws InputError naming the path when it is missing or corrupt
 SimulationState readCheckpointFile(const std::string& path, std::map<std::string, double>& counters);

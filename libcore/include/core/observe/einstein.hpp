@@ -55,6 +55,11 @@ public:
     bool hasProbe() const { return force_ != 0.0; }
     Index samples() const { return correlator_.sampleCount(); }
 
+    /// Checkpoints the correlators of the whole run and of each time block under `prefix`.
+    void save(StateArchive& archive, const std::string& prefix) const;
+    /// Restores what save() wrote into a measurement constructed with the same arguments.
+    void load(const StateArchive& archive, const std::string& prefix);
+
 private:
     struct Layout;
     EinsteinMeasurement(Layout layout, Index nParticles, double force, Index maxLag, Index originStride,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/particle_system.hpp"
+#include "core/state_archive.hpp"
 
 #include <deque>
 
@@ -30,6 +31,10 @@ public:
     Eigen::VectorXd mean(int species = -1) const;
     Index origins(Index lag) const { return count_[lag]; }
     double wavenumber() const { return k_; }
+
+    /// Checkpoints the stored origins and sums under `prefix`; load() restores them.
+    void save(StateArchive& archive, const std::string& prefix) const;
+    void load(const StateArchive& archive, const std::string& prefix);
 
 private:
     double k_;

@@ -2,6 +2,7 @@
 /// DisplacementCorrelator: multiple-time-origin averages of weighted displacement moments (MSD, AD).
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "core/types.hpp"
 
 #include <Eigen/Core>
@@ -84,6 +85,12 @@ public:
     Index originBlocks() const noexcept { return originBlocks_; }
     /// Current number c of consecutive origins per block (a power of two).
     Index originsPerBlock() const noexcept { return chunkSize_; }
+
+    /// Saves the running state (stored origins, sums, counts) under `prefix` for a checkpoint.
+    void save(StateArchive& archive, const std::string& prefix) const;
+    /// Restores what save() wrote into a correlator constructed with the same arguments.
+    /// @throws InputError when the saved shapes do not match
+    void load(const StateArchive& archive, const std::string& prefix);
 
 private:
     using IndexMatrix = Eigen::Matrix<Index, Eigen::Dynamic, Eigen::Dynamic>;
