@@ -197,6 +197,17 @@ private:
                         "mobility from the switch-on response (error from realisations, fit)");
             writeResult(file, std::string(names[k]) + "/T_eff_switch_on", teff, teffErr, "J",
                         "D_z of the unperturbed run over the switch-on mobility");
+            // The parametric slope d AD/d MSD = f/(2 T_eff) of each realisation against the common MSD.
+            const auto c = e.curves(species[k], sampleTime);
+            const auto first = static_cast<Index>(std::ceil(config_.fitFrom * static_cast<double>(c.msd.size() - 1)));
+            const Index count = c.msd.size() - first;
+            const Eigen::VectorXd x = c.msd.segment(first, count);
+            const auto slope = observe::slopeOverRealisations(x, r.realisations(species[k]).middleCols(first, count),
+                                                              x.minCoeff(), x.maxCoeff());
+            const double parametric = 0.5 * r.force() / slope.slope;
+            const double parametricErr = std::abs(parametric) * slope.slopeError / std::abs(slope.slope);
+            writeResult(file, std::string(names[k]) + "/T_eff_parametric_switch_on", parametric, parametricErr, "J",
+                        "T_eff = f / (2 d AD/d MSD) on the fit window, switch-on AD (parametric plot)");
             const std::string curves = std::string("/curves/") + names[k];
             const io::Shape shape{static_cast<Index>(ad.size())};
             file.writeDataset(curves + "/ad_z_switch_on", std::span<const double>(ad.data(), static_cast<std::size_t>(ad.size())),
@@ -205,7 +216,8 @@ private:
                                 shape, "m", "standard error over realisations");
             std::cout << "  " << std::left << std::setw(6) << names[k] << std::right << "chi_z = " << std::setprecision(4)
                       << chi << " +- " << std::setprecision(2) << chiErr << " s/kg  T_eff = " << std::setprecision(4) << teff
-                      << " +- " << std::setprecision(2) << teffErr << " J\n";
+                      << " +- " << std::setprecision(2) << teffErr << " J (parametric " << std::setprecision(4) << parametric
+                      << " +- " << std::setprecision(2) << parametricErr << ")\n";
         }
     }
 
@@ -297,11 +309,15 @@ private:
                             "mobility along z, slope of AD/f");
                 writeResult(file, std::string(names[k]) + "/T_eff", est[k].temperature, est[k].temperatureError, "J",
                             "effective temperature D_z/chi_z");
+                const auto [parametric, parametricErr] = e.parametricTemperature(species[k], sampleTime, config_.fitFrom);
+                writeResult(file, std::string(names[k]) + "/T_eff_parametric", parametric, parametricErr, "J",
+                            "T_eff = (f/2) d MSD / d AD on the fit window (parametric plot)");
                 file.writeDataset(curves + "/ad_z", span(c.ad), shape, "m", "average displacement <eps dz> along z");
                 file.writeDataset(curves + "/ad_z_err", span(c.adError), shape, "m", "standard error from origin blocks");
                 std::cout << "  chi_z = " << std::setprecision(4) << est[k].mobility << " +- " << std::setprecision(2)
                           << est[k].mobilityError << " s/kg  T_eff = " << std::setprecision(4) << est[k].temperature
-                          << " +- " << std::setprecision(2) << est[k].temperatureError << " J";
+                          << " +- " << std::setprecision(2) << est[k].temperatureError << " J (parametric "
+                          << std::setprecision(4) << parametric << " +- " << std::setprecision(2) << parametricErr << ")";
                 if (pressure > 0.0) std::cout << " (T_eff/(P d^3) = " << std::setprecision(3) << est[k].temperature / (pressure * diameter * diameter * diameter) << ")";
             }
             std::cout << "\n";

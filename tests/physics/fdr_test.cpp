@@ -168,6 +168,12 @@ TEST(EinsteinRelation, OnePerturbedRunGivesTeffEqualsTForEachSpecies)
         EXPECT_LT(std::abs(e.temperature - kTemperature), 4.0 * e.temperatureError) << "species " << species;
         EXPECT_GT(e.temperatureError / kTemperature, 0.003);
         EXPECT_LT(e.temperatureError / kTemperature, 0.05);
+        // The second estimate, the slope of the parametric MSD–AD curve, under the same bounds.
+        const auto [parametric, parametricErr] = measurement.parametricTemperature(species, sampleTime, fitFrom);
+        std::cout << "  parametric T_eff/T = " << parametric / kTemperature << " +- " << parametricErr / kTemperature << "\n";
+        EXPECT_NEAR(parametric / kTemperature, 1.0, kTeffTolerance) << "species " << species;
+        EXPECT_LT(std::abs(parametric - kTemperature), 4.0 * parametricErr) << "species " << species;
+        EXPECT_GT(parametricErr / kTemperature, 0.003);
     }
 }
 

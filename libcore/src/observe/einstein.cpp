@@ -185,4 +185,36 @@ EinsteinEstimate EinsteinMeasurement::estimate(int species, double sampleTime, d
     return e;
 }
 
+std::pair<double, double> EinsteinMeasurement::parametricTemperature(int species, double sampleTime, double fitFrom) const
+{
+    if (!hasProbe()) throw InputError("the parametric MSD-AD temperature needs a probe force");
+    const auto first = static_cast<Index>(std::ceil(fitFrom * static_cast<double>(maxLag_)));
+    const Index count = maxLag_ - first + 1;
+    const auto fitOf = [&](const DisplacementCorrelator& correlator) {
+        const EinsteinCurves c = curvesOf(correlator, species, sampleTime);
+        const Eigen::VectorXd x = c.ad.segment(first, count);
+        return fitLine(x, c.msd.segment(first, count), c.msdError.segment(first, count), x.minCoeff(), x.maxCoeff());
+    };
+    const LinearFit whole = fitOf(correlator_);
+    const double temperature = 0.5 * force_ * whole.slope;
+    double error = 0.5 * std::abs(force_) * whole.slopeError;
+    std::vector<double> perBlock;
+    for (const auto& block : blocks_) {
+        if (block.sampleCount() < samplesPerBlock_) continue;
+        try {
+            perBlock.push_back(0.5 * force_ * fitOf(block).slope);
+        } catch (const InputError&) {
+            // a block too short for the fit window contributes nothing
+        }
+    }
+    if (perBlock.size() >= 2) {
+        const auto b = static_cast<double>(perBlock.size());
+        double mean = 0.0, variance = 0.0;
+        for (const double t : perBlock) mean += t / b;
+        for (const double t : perBlock) variance += (t - mean) * (t - mean) / (b - 1.0);
+        error = std::sqrt(variance / b);
+    }
+    return {temperature, error};
+}
+
 } // namespace core::observe

@@ -52,6 +52,12 @@ public:
     /// are the spread of the same fits in each complete time block (standard error of the mean).
     EinsteinEstimate estimate(int species, double sampleTime, double fitFrom) const;
 
+    /// The second estimate of T_eff: the slope of the parametric MSD-against-AD curve on the lags
+    /// of the fit window, MSD = (2 T_eff/f)·AD + c (the paper's figure). Its error is the spread
+    /// of the same fit over the time blocks (or the fit error, a lower bound, without blocks).
+    /// @return {T_eff, error} [J]; @pre a probe force
+    std::pair<double, double> parametricTemperature(int species, double sampleTime, double fitFrom) const;
+
     bool hasProbe() const { return force_ != 0.0; }
     Index samples() const { return correlator_.sampleCount(); }
 
