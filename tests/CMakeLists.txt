@@ -20,6 +20,7 @@ add_executable(unit_tests
   unit/herschel_bulkley_test.cpp
   unit/linear_response_test.cpp
   unit/linear_fit_test.cpp
+  unit/state_archive_test.cpp
   unit/anchor_state_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
