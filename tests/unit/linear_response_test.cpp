@@ -65,3 +65,17 @@ TEST(LinearResponse, RejectsADegenerateScan)
     EXPECT_THROW(core::observe::detectLinearRange({{0.01, 1.0, 0.1}}), core::InputError);
     EXPECT_THROW(core::observe::detectLinearRange({{0.01, 1.0, 0.1}, {-0.02, 1.0, 0.1}}), core::InputError);
 }
+
+TEST(LinearResponse, ADriftTheRunningMeanWouldFollowIsCaught)
+{
+    // The scan of the frictional phi = 0.6623 packing (tools/validation/teff_dense_states.sh,
+    // realisations of 0.19 strain): R/f falls by half from f/(P d^2) = 0.003 to 0.1 while the
+    // errors shrink as 1/f. Each step is < 3 combined errors from the running mean, so only the
+    // comparison with the smallest force closes the range, at 0.1, where the fall is 3.2 sigma.
+    const std::vector<ResponseAtForce> scan{{0.0076, 1.830e-5, 3.0e-6}, {0.025, 1.169e-5, 1.4e-6},
+                                            {0.076, 9.314e-6, 8.1e-7}, {0.25, 8.532e-6, 4.8e-7},
+                                            {0.76, 1.049e-5, 8.3e-7}};
+    const auto range = core::observe::detectLinearRange(scan);
+    EXPECT_EQ(range.largestForce, 0.076);
+    EXPECT_EQ(range.rejected.size(), 2u);
+}

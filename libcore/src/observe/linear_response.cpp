@@ -23,14 +23,18 @@ LinearRange detectLinearRange(std::vector<ResponseAtForce> scan, double sigmas, 
     for (const auto& point : scan) {
         const double weight = 1.0 / (point.error * point.error);
         if (!closed && !out.accepted.empty()) {
-            const double mean = weighted / weightSum;
-            const double meanError = std::sqrt(1.0 / weightSum);
-            const double deviation = std::abs(point.response - mean);
-            const double combined = std::sqrt(point.error * point.error + meanError * meanError);
             // Non-linear only if the deviation is both significant and larger than the
             // tolerance: a noisy small force cannot be judged to 5%, and a 1% curvature that
-            // is resolved is still linear response for the paper's purpose.
-            if (deviation > sigmas * combined && deviation > tolerance * std::abs(mean)) closed = true;
+            // is resolved is still linear response for the paper's purpose. Tested against the
+            // mean of the forces accepted so far and against the smallest force, so that a
+            // gradual trend cannot drag the mean along with it.
+            const auto departs = [&](double reference, double referenceError) {
+                const double deviation = std::abs(point.response - reference);
+                const double combined = std::hypot(point.error, referenceError);
+                return deviation > sigmas * combined && deviation > tolerance * std::abs(reference);
+            };
+            if (departs(weighted / weightSum, std::sqrt(1.0 / weightSum)) || departs(scan.front().response, scan.front().error))
+                closed = true;
         }
         if (closed) {
             out.rejected.push_back(point.force);

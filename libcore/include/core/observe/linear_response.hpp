@@ -27,7 +27,8 @@ struct LinearRange {
 /// Walks the forces upwards from the smallest and accepts each whose R/f agrees with the weighted
 /// mean of those accepted so far within `sigmas` combined standard errors or within `tolerance`
 /// relative (the paper's "curves collapse within numerical error"): a force is non-linear when
-/// its deviation is both significant and larger than the tolerance. The first force that fails
+/// its deviation is both significant and larger than the tolerance. The same test against the
+/// smallest force alone catches a gradual drift that the running mean would follow. The first force that fails
 /// closes the range: every larger force is rejected too, because non-linearity grows with f.
 /// @pre at least 2 forces
 LinearRange detectLinearRange(std::vector<ResponseAtForce> scan, double sigmas = 3.0, double tolerance = 0.05);
