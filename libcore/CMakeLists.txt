@@ -23,6 +23,9 @@ add_library(core STATIC
   src/io/extxyz.cpp
   src/io/checkpoint.cpp
   src/prepare/packing.cpp
+  src/edwards/jammed_energy.cpp
+  src/edwards/schedule.cpp
+  src/edwards/edwards_sampler.cpp
 )
 add_library(grantherm::core ALIAS core)
 target_include_directories(core PUBLIC
