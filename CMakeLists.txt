@@ -27,6 +27,7 @@ find_package(OpenMP COMPONENTS CXX)
 
 add_subdirectory(libcore)
 add_subdirectory(shear_md)
+add_subdirectory(edwards_anneal)
 add_subdirectory(bench)
 
 if(GRANTHERM_BUILD_TESTS)

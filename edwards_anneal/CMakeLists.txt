@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+add_library(edwards_anneal_lib STATIC anneal_config.cpp run_anneal.cpp)
+target_include_directories(edwards_anneal_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(edwards_anneal_lib PUBLIC grantherm::core Boost::program_options)
+grantherm_set_warnings(edwards_anneal_lib)
+
+add_executable(edwards_anneal main.cpp)
+target_link_libraries(edwards_anneal PRIVATE edwards_anneal_lib)
+grantherm_set_warnings(edwards_anneal)

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+/// AnnealConfig: option description, scene-file parsing and validation.
+#include "anneal_config.hpp"
+
+#include "core/run/options.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace po = boost::program_options;
+
+namespace edwards_anneal {
+
+namespace {
+
+const std::vector<core::run::KeySpec>& keyTable()
+{
+    static const std::vector<core::run::KeySpec> keys{
+        {"run.checkpoint-interval", "s", "> 0 (wall-clock seconds)"},
+        {"particles.count", "", ">= 2"},
+        {"particles.large-radius", "m", "> 0"},
+        {"particles.size-ratio", "", "0 < R_S/R_L <= 1"},
+        {"particles.large-fraction", "", "0 <= fraction <= 1"},
+        {"material.shear-modulus", "Pa", "> 0"},
+        {"material.poisson-ratio", "", "-1 < nu < 0.5"},
+        {"material.density", "kg/m^3", "> 0"},
+        {"contact.damping-ratio", "", "0 <= zeta < 1 (preparation only: the landscape has no damping)"},
+        {"packing.phi", "", "insertion-phi < phi <= 0.80 (jammed: the sampler needs contacts)"},
+        {"packing.insertion-phi", "", "0 < phi <= 0.35"},
+        {"packing.seed", "", "any unsigned integer"},
+        {"packing.from", "", "an existing .h5 with /prepared (shear_md run.stages=prepare, or edwards_anneal output)"},
+        {"prepare.compression-time", "tau", "> 0"},
+        {"prepare.damping-time", "tau", "> 0"},
+        {"prepare.max-relaxation-time", "tau", ">= prepare.min-relaxation-time"},
+        {"prepare.min-relaxation-time", "tau", ">= 0"},
+        {"sampler.c-J", "m/N", ">= 0 (0: 1/<k_n> of the prepared packing, so E_J ~ E)"},
+        {"sampler.friction-ratio", "", "0 < gamma/omega_max <= 1"},
+        {"sampler.omega-dt", "", "0 < omega_max dt <= 0.5"},
+        {"sampler.recheck-every", "", ">= 1 (steps between re-checks of dt)"},
+        {"sampler.seed", "", "any unsigned integer (run seed of the Langevin noise)"},
+        {"neighbor.skin", "m", "> 0"},
+        {"minimum.tolerance", "", "0 < tol < 1 (Hessian eigenvalues above -tol lambda_max count as >= 0)"},
+    };
+    return keys;
+}
+
+void require(bool ok, const char* key, double value)
+{
+    core::requireInRange(ok, key, value, core::run::keyOf(keyTable(), key).allowed);
+}
+
+} // namespace
+
+po::options_description describe(AnnealConfig& c)
+{
+    po::options_description d("edwards_anneal options: every key is also a scene-file key ([section] key = value);\nthe command line wins over the scene");
+    const auto key = [&](const char* name, auto* target, const char* what) {
+        d.add_options()(name, po::value(target)->default_value(*target), core::run::helpText(keyTable(), name, what).c_str());
+    };
+    key("run.checkpoint-interval", &c.checkpointInterval, "wall time between checkpoints");
+    key("particles.count", &c.packing.count, "number of spheres N");
+    key("particles.large-radius", &c.packing.largeRadius, "radius R_L of the large spheres");
+    key("particles.size-ratio", &c.packing.sizeRatio, "R_S/R_L");
+    key("particles.large-fraction", &c.packing.largeFraction, "fraction of large spheres");
+    key("material.shear-modulus", &c.material.shearModulus, "shear modulus G");
+    key("material.poisson-ratio", &c.material.poissonRatio, "Poisson ratio nu");
+    key("material.density", &c.material.density, "grain density rho");
+    key("contact.damping-ratio", &c.material.dampingRatio, "normal damping ratio zeta of the preparation");
+    key("packing.phi", &c.phi, "target volume fraction");
+    key("packing.insertion-phi", &c.packing.insertionPhi, "volume fraction of the random insertion");
+    key("packing.seed", &c.packing.seed, "seed of the random insertion");
+    key("packing.from", &c.from, "start from this prepared packing instead of preparing one");
+    key("prepare.compression-time", &c.protocol.compressionTime, "duration of the isotropic compression");
+    key("prepare.damping-time", &c.protocol.dampingTime, "m_L/b of the preparation drag");
+    key("prepare.max-relaxation-time", &c.protocol.maxRelaxationTime, "longest relaxation");
+    key("prepare.min-relaxation-time", &c.protocol.minRelaxationTime, "shortest relaxation");
+    key("sampler.c-J", &c.jammedCoefficient, "c_J of E_J = c_J sum_i |F_i|^2");
+    key("sampler.friction-ratio", &c.frictionRatio, "Langevin friction gamma in units of omega_max of U");
+    key("sampler.omega-dt", &c.omegaDt, "omega_max dt at every re-check of the time step");
+    key("sampler.recheck-every", &c.recheckEvery, "steps between re-checks of the time step");
+    key("sampler.seed", &c.seed, "run seed of the Langevin noise (mixed with each path's name and seed)");
+    key("neighbor.skin", &c.skin, "Verlet-list skin");
+    key("minimum.tolerance", &c.minimumTolerance, "relative tolerance of the minimum test");
+    return d;
+}
+
+AnnealConfig parse(int argc, const char* const argv[])
+{
+    AnnealConfig config;
+    po::options_description scene = describe(config);
+    po::options_description cli("command line only");
+    cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
+        "schedule", po::value(&config.schedule), "annealing schedule file (data/schedules/*.ini)")(
+        "scene", po::value(&config.scene), "scene file (INI) with any of the keys above")(
+        "out", po::value(&config.out), "HDF5 output file")(
+        "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
+    po::options_description all;
+    all.add(cli).add(scene);
+    po::variables_map vm;
+    try {
+        // The command line is stored first: Program_options keeps the first value, so it wins.
+        po::store(po::parse_command_line(argc, argv, all), vm);
+        if (vm.count("scene")) {
+            const std::string path = vm["scene"].as<std::string>();
+            std::ifstream in(path);
+            if (!in) throw core::InputError("scene file '" + path + "' cannot be read (missing or unreadable)");
+            po::store(po::parse_config_file(in, scene, false), vm);
+        }
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw core::InputError(std::string(e.what()) + " (edwards_anneal --help lists every key)");
+    }
+    if (!config.help) validate(config);
+    return config;
+}
+
+void validate(const AnnealConfig& c)
+{
+    require(c.checkpointInterval > 0.0 && std::isfinite(c.checkpointInterval), "run.checkpoint-interval", c.checkpointInterval);
+    core::prepare::validate(c.packing);
+    core::contact::Material m = c.material;
+    m.friction = 0.0;
+    core::contact::validate(m);
+    require(c.phi > c.packing.insertionPhi && c.phi <= 0.80, "packing.phi", c.phi);
+    if (!c.from.empty() && !std::filesystem::is_regular_file(c.from))
+        throw core::InputError("packing.from = '" + c.from + "' does not exist; allowed: " +
+                               core::run::keyOf(keyTable(), "packing.from").allowed);
+    require(c.protocol.compressionTime > 0.0 && std::isfinite(c.protocol.compressionTime), "prepare.compression-time", c.protocol.compressionTime);
+    require(c.protocol.dampingTime > 0.0 && std::isfinite(c.protocol.dampingTime), "prepare.damping-time", c.protocol.dampingTime);
+    require(c.protocol.minRelaxationTime >= 0.0 && std::isfinite(c.protocol.minRelaxationTime), "prepare.min-relaxation-time", c.protocol.minRelaxationTime);
+    require(c.protocol.maxRelaxationTime >= c.protocol.minRelaxationTime && std::isfinite(c.protocol.maxRelaxationTime), "prepare.max-relaxation-time", c.protocol.maxRelaxationTime);
+    require(c.jammedCoefficient >= 0.0 && std::isfinite(c.jammedCoefficient), "sampler.c-J", c.jammedCoefficient);
+    require(c.frictionRatio > 0.0 && c.frictionRatio <= 1.0, "sampler.friction-ratio", c.frictionRatio);
+    require(c.omegaDt > 0.0 && c.omegaDt <= 0.5, "sampler.omega-dt", c.omegaDt);
+    require(c.recheckEvery >= 1, "sampler.recheck-every", static_cast<double>(c.recheckEvery));
+    require(c.skin > 0.0 && std::isfinite(c.skin), "neighbor.skin", c.skin);
+    require(c.minimumTolerance > 0.0 && c.minimumTolerance < 1.0, "minimum.tolerance", c.minimumTolerance);
+    if (c.schedule.empty()) throw core::InputError("--schedule is missing: give an annealing schedule (data/schedules/*.ini)");
+    if (c.out.empty()) throw core::InputError("--out is missing: give the HDF5 output file");
+    const std::filesystem::path outDir = std::filesystem::absolute(c.out).parent_path();
+    if (!std::filesystem::is_directory(outDir))
+        throw core::InputError("--out = '" + c.out + "': the directory '" + outDir.string() + "' does not exist");
+    if (c.resume && !std::filesystem::is_regular_file(c.out + ".checkpoint.h5"))
+        throw core::InputError("--resume: no checkpoint '" + c.out + ".checkpoint.h5' to continue from");
+}
+
+std::vector<std::pair<std::string, std::string>> resolvedKeys(const AnnealConfig& c)
+{
+    AnnealConfig copy = c;
+    return core::run::resolvedKeys(describe(copy), "edwards_anneal");
+}
+
+std::vector<std::pair<std::string, std::string>> keyUnits() { return core::run::keyUnits(keyTable()); }
+
+} // namespace edwards_anneal

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+/// Helpers shared by the programs' option tables (Boost.Program_options, header-only here so that
+/// libcore itself does not link Boost): the key table type and the resolved key = value list.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <cstdint>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace core::run {
+
+/// One scene key: its unit and its allowed range, in one table so that --help, validation
+/// messages and the output file's units cannot disagree.
+struct KeySpec {
+    const char* name;
+    const char* unit;    ///< "" for dimensionless
+    const char* allowed;
+};
+
+/// The entry of `name` in `table`. @throws std::logic_error when absent (a programming error)
+inline const KeySpec& keyOf(const std::vector<KeySpec>& table, const std::string& name)
+{
+    for (const KeySpec& k : table)
+        if (name == k.name) return k;
+    throw std::logic_error("unknown key " + name);
+}
+
+/// "what [unit]; allowed: range", the help text of a key.
+inline std::string helpText(const std::vector<KeySpec>& table, const char* name, const char* what)
+{
+    const KeySpec& k = keyOf(table, name);
+    std::string text = what;
+    if (*k.unit) text += std::string(" [") + k.unit + "]";
+    text += std::string("; allowed: ") + k.allowed;
+    return text;
+}
+
+/// Every key of `description` with the value it holds as default (describe the resolved
+/// configuration, so its values are the defaults), in the description's order.
+inline std::vector<std::pair<std::string, std::string>> resolvedKeys(const boost::program_options::options_description& d,
+                                                                      const char* program)
+{
+    namespace po = boost::program_options;
+    po::variables_map vm;
+    const char* const argv[] = {program};
+    po::store(po::parse_command_line(1, argv, d), vm);
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& option : d.options()) {
+        const boost::any& v = vm[option->long_name()].value();
+        std::ostringstream s;
+        s << std::setprecision(17);
+        if (const auto* x = boost::any_cast<double>(&v)) s << *x;
+        else if (const auto* i = boost::any_cast<int>(&v)) s << *i;
+        else if (const auto* n = boost::any_cast<Index>(&v)) s << *n;
+        else if (const auto* u = boost::any_cast<std::uint64_t>(&v)) s << *u;
+        else if (const auto* str = boost::any_cast<std::string>(&v)) s << *str;
+        else throw std::logic_error("resolvedKeys: an option of an unformatted type");
+        out.emplace_back(option->long_name(), s.str());
+    }
+    return out;
+}
+
+/// (key, unit) of every key of the table, "1" for dimensionless.
+inline std::vector<std::pair<std::string, std::string>> keyUnits(const std::vector<KeySpec>& table)
+{
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const KeySpec& k : table) out.emplace_back(k.name, *k.unit ? k.unit : "1");
+    return out;
+}
+
+} // namespace core::run
