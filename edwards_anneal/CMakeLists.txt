@@ -7,3 +7,8 @@ grantherm_set_warnings(edwards_anneal_lib)
 add_executable(edwards_anneal main.cpp)
 target_link_libraries(edwards_anneal PRIVATE edwards_anneal_lib)
 grantherm_set_warnings(edwards_anneal)
+
+# anneal_series: the time series of one path as text columns.
+add_executable(anneal_series anneal_series.cpp)
+target_link_libraries(anneal_series PRIVATE grantherm::core)
+grantherm_set_warnings(anneal_series)

@@ -37,6 +37,8 @@ add_executable(physics_tests
   physics/stiff_cases_test.cpp
   physics/packing_test.cpp
   physics/fdr_test.cpp
+  physics/edwards_sampler_test.cpp
+  physics/edwards_toy_test.cpp
 )
 target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
