@@ -285,10 +285,11 @@ private:
         for (int q = 1; q < PathObservables::kCount; ++q)
             series.push_back(&file_->linkedSeries(group + "/" + PathObservables::kNames[q], *series[0], {},
                                                   PathObservables::kUnits[q], PathObservables::kDescriptions[q]));
-        if (resumed) {
-            const Index keep = series[0]->framesUpToStep(sampler->stepCount());
-            for (auto it = series.rbegin(); it != series.rend(); ++it) (*it)->truncate(keep);
-        }
+        // After a kill: keep the frames up to the checkpoint, or none when the path starts afresh
+        // (it may have recorded some before the kill, after the last checkpoint of an earlier path).
+        const Index keep = resumed ? series[0]->framesUpToStep(sampler->stepCount()) : 0;
+        for (auto it = series.rbegin(); it != series.rend(); ++it)
+            if ((*it)->frames() > keep) (*it)->truncate(keep);
 
         auto lastCheckpoint = std::chrono::steady_clock::now();
         const Index pathSteps = path.totalSteps();

@@ -59,3 +59,12 @@ add_test(NAME cli.flow_curves
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/flow_curves.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:flow_curves>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_flow_curves)
 set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves PROPERTIES LABELS cli TIMEOUT 300)
+
+# cli: edwards_anneal — bad schedules and inputs (exit code 2, message, no output); kill -9 + resume.
+add_test(NAME cli.anneal_bad_schedules
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_bad_schedules.sh $<TARGET_FILE:edwards_anneal>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_anneal_bad ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME cli.anneal_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_resume.sh $<TARGET_FILE:edwards_anneal>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_anneal_resume)
+set_tests_properties(cli.anneal_bad_schedules cli.anneal_resume PROPERTIES LABELS cli TIMEOUT 300)
