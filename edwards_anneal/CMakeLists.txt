@@ -12,3 +12,8 @@ grantherm_set_warnings(edwards_anneal)
 add_executable(anneal_series anneal_series.cpp)
 target_link_libraries(anneal_series PRIVATE grantherm::core)
 grantherm_set_warnings(anneal_series)
+
+# anneal_ladder: E_final(T*) with errors over seeds, from one or more outputs.
+add_executable(anneal_ladder anneal_ladder.cpp)
+target_link_libraries(anneal_ladder PRIVATE grantherm::core)
+grantherm_set_warnings(anneal_ladder)

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 namespace po = boost::program_options;
 
@@ -95,22 +94,7 @@ AnnealConfig parse(int argc, const char* const argv[])
         "scene", po::value(&config.scene), "scene file (INI) with any of the keys above")(
         "out", po::value(&config.out), "HDF5 output file")(
         "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
-    po::options_description all;
-    all.add(cli).add(scene);
-    po::variables_map vm;
-    try {
-        // The command line is stored first: Program_options keeps the first value, so it wins.
-        po::store(po::parse_command_line(argc, argv, all), vm);
-        if (vm.count("scene")) {
-            const std::string path = vm["scene"].as<std::string>();
-            std::ifstream in(path);
-            if (!in) throw core::InputError("scene file '" + path + "' cannot be read (missing or unreadable)");
-            po::store(po::parse_config_file(in, scene, false), vm);
-        }
-        po::notify(vm);
-    } catch (const po::error& e) {
-        throw core::InputError(std::string(e.what()) + " (edwards_anneal --help lists every key)");
-    }
+    core::run::parseCommandLineAndScene(argc, argv, cli, scene, "edwards_anneal");
     if (!config.help) validate(config);
     return config;
 }

@@ -31,7 +31,7 @@ struct AnnealConfig {
     std::string from;                ///< packing.from: a file with /prepared (shear_md run.stages=prepare or an earlier run)
 
     double jammedCoefficient = 0.0;  ///< sampler.c-J [m/N]; 0: 1/⟨k_n⟩ of the prepared packing
-    double frictionRatio = 0.02;     ///< sampler.friction-ratio γ/ω_max
+    double frictionRatio = 0.004;    ///< sampler.friction-ratio γ/ω_max
     double omegaDt = 0.2;            ///< sampler.omega-dt
     core::Index recheckEvery = 500;  ///< sampler.recheck-every
     std::uint64_t seed = 1;          ///< sampler.seed: run seed of the Langevin noise

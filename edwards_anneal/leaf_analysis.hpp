@@ -4,6 +4,8 @@
 #pragma once
 
 #include "core/edwards/edwards_sampler.hpp"
+#include "core/integrate/velocity_verlet.hpp"
+#include "core/minimize/fire.hpp"
 #include "core/observe/thermo.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -27,13 +29,52 @@ struct LeafAnalysis {
     core::Index zeroModes = 0;    ///< |λ| ≤ 1e-10 λ_max (translations, rattlers)
     core::Index negativeModes = 0; ///< λ < −tol λ_max
     bool isMinimum = false;
+    double quenchEnergyChange = 0.0; ///< (E − E_FIRE)/E after a FIRE quench of E from the state
+    core::Index quenchSteps = 0;
+    bool quenchConverged = false;
 };
+
+/// A FIRE quench of E alone (no E_J) from the sampler's state, to max|F| < 1e-9 ⟨F_n⟩: a minimum
+/// leaves E unchanged, from a saddle or a maximum FIRE descends and E drops.
+inline void quenchCheck(const core::edwards::EdwardsSampler& sampler, double meanContactForce, LeafAnalysis& out,
+                        const core::contact::Hertz& hertz, double skin)
+{
+    core::ParticleSystem p = sampler.particles();
+    core::Box box = sampler.box();
+    core::neighbor::NeighborList list(skin);
+    list.build(p, box);
+    core::edwards::Landscape l;
+    const auto evaluate = [&](Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) {
+        p.position = x;
+        core::integrate::wrapAll(p, box);
+        x = p.position;
+        if (list.needsRebuild(p, box)) list.build(p, box);
+        core::edwards::evaluateLandscape(hertz, p, box, list, 1.0, l);
+        f = l.force;
+        return l.energy;
+    };
+    Eigen::Matrix3Xd x = p.position;
+    Eigen::Matrix3Xd f;
+    evaluate(x, f);
+    const double omega = core::edwards::maxAngularFrequency(l, p, 1.0, 0.0);
+    core::minimize::FireParams params;
+    params.timeStep = 0.1 / omega;
+    params.maxTimeStep = 1.0 / omega;
+    params.forceTolerance = 1e-9 * meanContactForce;
+    params.maxSteps = 20000;
+    const core::minimize::FireResult r = core::minimize::fireMinimize(x, p.inverseMass, params, evaluate);
+    out.quenchEnergyChange = (out.energy - r.energy) / out.energy;
+    out.quenchSteps = r.steps;
+    out.quenchConverged = r.converged;
+}
 
 /// Analyses the sampler's current state. The Hessian test is dense (3N×3N, Eigen's
 /// SelfAdjointEigenSolver): 0.1 s for N = 200. A state is a minimum of E when no eigenvalue lies
 /// below −tolerance·λ_max; eigenvalues within ±1e-10 λ_max are zero modes (the 3 translations and
-/// rattlers), excluded from the smallest non-zero one.
-inline LeafAnalysis analyseLeaf(const core::edwards::EdwardsSampler& sampler, double tolerance)
+/// rattlers), excluded from the smallest non-zero one. A FIRE quench of E (quenchCheck) is the
+/// second, independent test.
+inline LeafAnalysis analyseLeaf(const core::edwards::EdwardsSampler& sampler, double tolerance,
+                                const core::contact::Hertz& hertz, double skin)
 {
     const core::edwards::Landscape& l = sampler.landscape();
     const core::Index n = sampler.particles().size();
@@ -64,6 +105,7 @@ inline LeafAnalysis analyseLeaf(const core::edwards::EdwardsSampler& sampler, do
         if (v < -tolerance * out.maxEigenvalue) ++out.negativeModes;
     }
     out.isMinimum = out.negativeModes == 0;
+    quenchCheck(sampler, out.meanContactForce, out, hertz, skin);
     return out;
 }
 

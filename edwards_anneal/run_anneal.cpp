@@ -399,7 +399,7 @@ private:
                             "standard error from 10 blocks");
         file_->writeDataset(group + "/segments/T_aux_end", std::span<const double>(tAuxEnd), shape, "J", "T_aux at the segment end");
 
-        const LeafAnalysis leaf = analyseLeaf(sampler, config_.minimumTolerance);
+        const LeafAnalysis leaf = analyseLeaf(sampler, config_.minimumTolerance, hertz_, config_.skin);
         // How far T_aux had to go: the largest T_aux of the last segment after which E stays within
         // 1e-6 of its final value (relative).
         double converged = std::numeric_limits<double>::quiet_NaN();
@@ -429,6 +429,10 @@ private:
         put("max_eigenvalue", leaf.maxEigenvalue, "N m-1", "largest Hessian eigenvalue of E");
         put("negative_modes", static_cast<double>(leaf.negativeModes), "1", "eigenvalues below -tol lambda_max");
         put("zero_modes", static_cast<double>(leaf.zeroModes), "1", "eigenvalues within 1e-10 lambda_max of 0");
+        put("quench_energy_change", leaf.quenchEnergyChange, "1", "(E - E after a FIRE quench of E)/E: ~0 at a minimum");
+        put("quench_steps", static_cast<double>(leaf.quenchSteps), "1", "FIRE steps to max|F| < 1e-9 <F_n> (20000: not converged)");
+        put("is_minimum_quench", leaf.quenchConverged && leaf.quenchEnergyChange < 1e-6 ? 1.0 : 0.0, "1",
+            "1 if a converged FIRE quench of E lowers E by less than 1e-6 relative (distinct jammed states differ by ~1e-4)");
         put("T_aux_converged", converged, "J", "largest T_aux of the last segment after which E stays within 1e-6 of E_final");
         file_->setAttribute(results, "leaf", static_cast<std::int64_t>(schedule_.isLeaf(path.name) ? 1 : 0));
         rows_.push_back({path.name, schedule_.isLeaf(path.name), sampler.tStar(), leaf, held.ratio, held.error, heldTAux,
@@ -442,7 +446,7 @@ private:
             return;
         }
         const double u = energyUnit_;
-        std::cout << "path       leaf  T*/unit     E_final/(N unit)  E_J/E        max_force/<F>  Z      ratt  min   T_conf/T_aux       T_aux_conv/unit\n";
+        std::cout << "path       leaf  T*/unit     E_final/(N unit)  E_J/E        max_force/<F>  Z      ratt  min   dE_FIRE/E T_conf/T_aux       T_aux_conv/unit\n";
         int leaves = 0, minima = 0;
         for (const Row& r : rows_) {
             const double n = static_cast<double>(prepared_.particles.size());
@@ -450,7 +454,7 @@ private:
                       << std::setprecision(4) << r.tStar / u << std::setw(18) << std::setprecision(8) << r.leaf_.energy / (n * u)
                       << std::setw(13) << std::setprecision(3) << r.leaf_.jammedEnergy / r.leaf_.energy << std::setw(15)
                       << r.leaf_.maxForce / r.leaf_.meanContactForce << std::setw(7) << std::setprecision(4) << r.leaf_.coordination
-                      << std::setw(6) << r.leaf_.rattlers << std::setw(6) << (r.leaf_.isMinimum ? "yes" : "NO")
+                      << std::setw(6) << r.leaf_.rattlers << std::setw(6) << (r.leaf_.isMinimum ? "yes" : "NO") << std::setw(10) << std::setprecision(2) << r.leaf_.quenchEnergyChange
                       << std::setprecision(4) << r.ratio << " +- " << std::setw(8) << std::setprecision(2) << r.ratioErr
                       << std::setprecision(3) << r.converged / u << std::right << "\n";
             if (r.leaf) {

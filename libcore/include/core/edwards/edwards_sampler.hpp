@@ -20,7 +20,7 @@ struct SamplerParams {
     double jammedCoefficient = 1.0; ///< c_J [m/N]
     double skin = 10e-6;            ///< neighbour-list skin [m]
     double targetOmegaDt = 0.2;     ///< ω_max Δt chosen at every re-check (Verlet limit: 2)
-    double frictionRatio = 0.02;    ///< Langevin friction γ = frictionRatio · ω_max
+    double frictionRatio = 0.004;   ///< Langevin friction γ = frictionRatio · ω_max (see README: slow modes)
     Index recheckEvery = 500;       ///< steps between re-checks of Δt (and on any temperature change of a segment)
 };
 

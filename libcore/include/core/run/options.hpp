@@ -8,6 +8,7 @@
 #include <boost/program_options.hpp>
 
 #include <cstdint>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -66,6 +67,32 @@ inline std::vector<std::pair<std::string, std::string>> resolvedKeys(const boost
         out.emplace_back(option->long_name(), s.str());
     }
     return out;
+}
+
+/// Parses the command line (options `cli`, which must define "scene", and `scene`) and then the
+/// scene file named by --scene, if any, into bound variables. The command line is stored first:
+/// Program_options keeps the first value stored, so it wins over the scene file.
+/// @throws InputError for an unreadable scene file or any parse error (naming `program`'s --help)
+inline void parseCommandLineAndScene(int argc, const char* const argv[],
+                                     const boost::program_options::options_description& cli,
+                                     const boost::program_options::options_description& scene, const char* program)
+{
+    namespace po = boost::program_options;
+    po::options_description all;
+    all.add(cli).add(scene);
+    po::variables_map vm;
+    try {
+        po::store(po::parse_command_line(argc, argv, all), vm);
+        if (vm.count("scene")) {
+            const std::string path = vm["scene"].as<std::string>();
+            std::ifstream in(path);
+            if (!in) throw InputError("scene file '" + path + "' cannot be read (missing or unreadable)");
+            po::store(po::parse_config_file(in, scene, false), vm);
+        }
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw InputError(std::string(e.what()) + " (" + program + " --help lists every key)");
+    }
 }
 
 /// (key, unit) of every key of the table, "1" for dimensionless.

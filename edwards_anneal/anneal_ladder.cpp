@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+/// anneal_ladder: E_final(T*) from the leaves of edwards_anneal outputs, grouped by T*, with the
+/// standard error from the independent paths (seeds) of each group.
+#include "core/io/h5_file.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv)
+{
+    if (argc < 2) {
+        std::cerr << "usage: anneal_ladder FILE.h5 [FILE.h5 ...]\n"
+                     "  per T*: leaves, mean E_final/(N unit) +- standard error over the leaves, minima, max E_J/E\n";
+        return 2;
+    }
+    struct Group {
+        std::vector<double> energy;
+        int minima = 0;
+        double worstJammed = 0.0;
+    };
+    std::map<double, Group> groups; // keyed by T*/unit, rounded to 6 digits
+    try {
+        for (int a = 1; a < argc; ++a) {
+            const core::io::H5File f = core::io::H5File::openReadOnly(argv[a]);
+            const double unit = f.doubleAttribute("/paths", "temperature_unit");
+            const auto n = static_cast<double>(f.intAttribute("/prepared", "particles"));
+            for (const std::string& name : f.childNames("/results/paths")) {
+                const std::string r = "/results/paths/" + name + "/";
+                if (f.intAttribute("/results/paths/" + name, "leaf") != 1) continue;
+                const auto value = [&](const char* q) { return f.readDoubles(r + q).values.at(0); };
+                const double t = value("T_star") / unit;
+                const double key = std::stod([&] { std::ostringstream s; s << std::setprecision(6) << t; return s.str(); }());
+                Group& g = groups[key];
+                g.energy.push_back(value("E_final") / (n * unit));
+                g.minima += value("is_minimum") > 0.5 ? 1 : 0;
+                g.worstJammed = std::max(g.worstJammed, value("E_jammed_final") / value("E_final"));
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "anneal_ladder: error: " << e.what() << "\n";
+        return 2;
+    }
+    std::cout << "# T*/unit  leaves  E_final/(N unit)  std_err  minima  max(E_J/E)\n";
+    for (const auto& [t, g] : groups) {
+        double m = 0.0, q = 0.0;
+        const double k = static_cast<double>(g.energy.size());
+        for (double e : g.energy) m += e / k;
+        for (double e : g.energy) q += (e - m) * (e - m);
+        const double se = g.energy.size() > 1 ? std::sqrt(q / (k - 1.0) / k) : NAN;
+        std::cout << std::setprecision(4) << t << "  " << g.energy.size() << "  " << std::setprecision(8) << m << "  "
+                  << std::setprecision(3) << se << "  " << g.minima << "/" << g.energy.size() << "  " << g.worstJammed << "\n";
+    }
+    return 0;
+}
