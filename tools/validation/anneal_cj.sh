@@ -3,7 +3,7 @@
 # E_final at T_aux -> 0 must not depend on c_J (physics.md section 6.3: only the jammed states and
 # their weights e^(-E/T*)/|det' H| survive). Runs the T* ladder's rung T* = 1e-2 (three seeds) with
 # the default c_J = 1/<k_n> and with 10x and 0.1x that, and prints E_final with its error over
-# the seeds for each. About 3 x 2 min on one core.
+# the seeds for each. About 3 x 4 min on one core.
 #   tools/validation/anneal_cj.sh [build-dir] [work-dir]
 set -eu
 build=${1:-build-ci}
@@ -14,7 +14,7 @@ mkdir -p "$work" && cd "$work"
 {
     printf '[schedule]\ntemperature-unit = particle-energy\nsample-every = 500\n\n'
     for s in 1 2 3; do
-        printf '[path s%s]\nseed = %s\nsegment = steps=50000 T_star=1e-2 T_aux=1\nsegment = steps=800000 T_aux=->1e-14\n\n' "$s" "$s"
+        printf '[path s%s]\nseed = %s\nsegment = steps=100000 T_star=1e-2 T_aux=1\nsegment = steps=1500000 T_aux=->1e-14\n\n' "$s" "$s"
     done
 } > rung.ini
 "$exe" --schedule rung.ini --out default.h5 > default.log
