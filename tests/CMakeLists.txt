@@ -21,6 +21,7 @@ add_executable(unit_tests
   unit/linear_response_test.cpp
   unit/anchor_state_test.cpp
   unit/jammed_energy_test.cpp
+  unit/schedule_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config GTest::gtest_main GSL::gsl HDF5::HDF5)
