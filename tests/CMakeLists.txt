@@ -22,6 +22,8 @@ add_executable(unit_tests
   unit/linear_fit_test.cpp
   unit/state_archive_test.cpp
   unit/anchor_state_test.cpp
+  unit/jammed_energy_test.cpp
+  unit/schedule_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config GTest::gtest_main GSL::gsl HDF5::HDF5)
@@ -39,6 +41,8 @@ add_executable(physics_tests
   physics/packing_test.cpp
   physics/fdr_test.cpp
   physics/fdr_fluid_test.cpp
+  physics/edwards_sampler_test.cpp
+  physics/edwards_toy_test.cpp
 )
 target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
@@ -59,3 +63,12 @@ add_test(NAME cli.flow_curves
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/flow_curves.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:flow_curves>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_flow_curves)
 set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves PROPERTIES LABELS cli TIMEOUT 300)
+
+# cli: edwards_anneal — bad schedules and inputs (exit code 2, message, no output); kill -9 + resume.
+add_test(NAME cli.anneal_bad_schedules
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_bad_schedules.sh $<TARGET_FILE:edwards_anneal>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_anneal_bad ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME cli.anneal_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_resume.sh $<TARGET_FILE:edwards_anneal>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_anneal_resume)
+set_tests_properties(cli.anneal_bad_schedules cli.anneal_resume PROPERTIES LABELS cli TIMEOUT 300)
