@@ -2,12 +2,12 @@
 /// ShearMdConfig: option description, scene-file parsing and validation.
 #include "shear_md_config.hpp"
 
+#include "core/run/options.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -17,17 +17,9 @@ namespace shear_md {
 
 namespace {
 
-/// One scene key: where it is bound, its unit and its allowed range, all in one table so that
-/// --help, validation messages and the output file's units cannot disagree.
-struct Key {
-    const char* name;
-    const char* unit;
-    const char* allowed;
-};
-
-const std::vector<Key>& keyTable()
+const std::vector<core::run::KeySpec>& keyTable()
 {
-    static const std::vector<Key> keys{
+    static const std::vector<core::run::KeySpec> keys{
         {"run.stages", "", "prepare, shear, or prepare,shear"},
         {"run.threads", "", "1 to 256"},
         {"run.checkpoint-interval", "s", "> 0 (wall-clock seconds)"},
@@ -81,21 +73,9 @@ const std::vector<Key>& keyTable()
     return keys;
 }
 
-const Key& keyOf(const std::string& name)
-{
-    for (const Key& k : keyTable())
-        if (name == k.name) return k;
-    throw std::logic_error("unknown key " + name);
-}
+const core::run::KeySpec& keyOf(const std::string& name) { return core::run::keyOf(keyTable(), name); }
 
-std::string helpText(const char* name, const char* what)
-{
-    const Key& k = keyOf(name);
-    std::string text = what;
-    if (*k.unit) text += std::string(" [") + k.unit + "]";
-    text += std::string("; allowed: ") + k.allowed;
-    return text;
-}
+std::string helpText(const char* name, const char* what) { return core::run::helpText(keyTable(), name, what); }
 
 void require(bool ok, const char* key, double value) { core::requireInRange(ok, key, value, keyOf(key).allowed); }
 
@@ -168,23 +148,7 @@ ShearMdConfig parse(int argc, const char* const argv[])
         "scene", po::value(&config.scene), "scene file (INI) with any of the keys above")(
         "out", po::value(&config.out), "HDF5 output file")(
         "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
-    po::options_description all;
-    all.add(cli).add(scene);
-    po::variables_map vm;
-    try {
-        // The command line is stored first: Program_options keeps the first value stored, so it
-        // wins over the scene file.
-        po::store(po::parse_command_line(argc, argv, all), vm);
-        if (vm.count("scene")) {
-            const std::string path = vm["scene"].as<std::string>();
-            std::ifstream in(path);
-            if (!in) throw core::InputError("scene file '" + path + "' cannot be read (missing or unreadable)");
-            po::store(po::parse_config_file(in, scene, false), vm);
-        }
-        po::notify(vm);
-    } catch (const po::error& e) {
-        throw core::InputError(std::string(e.what()) + " (shear_md --help lists every key)");
-    }
+    core::run::parseCommandLineAndScene(argc, argv, cli, scene, "shear_md");
     if (!config.help) validate(config);
     return config;
 }
@@ -282,31 +246,9 @@ std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfi
     // describe() makes the current values the defaults: parsing an empty command line then
     // yields every key with its resolved value, in the order of the description.
     ShearMdConfig copy = c;
-    const po::options_description d = describe(copy);
-    po::variables_map vm;
-    const char* const argv[] = {"shear_md"};
-    po::store(po::parse_command_line(1, argv, d), vm);
-    const auto text = [](const boost::any& v) {
-        std::ostringstream s;
-        s << std::setprecision(17);
-        if (const auto* x = boost::any_cast<double>(&v)) s << *x;
-        else if (const auto* i = boost::any_cast<int>(&v)) s << *i;
-        else if (const auto* n = boost::any_cast<core::Index>(&v)) s << *n;
-        else if (const auto* u = boost::any_cast<std::uint64_t>(&v)) s << *u;
-        else if (const auto* str = boost::any_cast<std::string>(&v)) s << *str;
-        else throw std::logic_error("resolvedKeys: an option of an unformatted type");
-        return s.str();
-    };
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const auto& option : d.options()) out.emplace_back(option->long_name(), text(vm[option->long_name()].value()));
-    return out;
+    return core::run::resolvedKeys(describe(copy), "shear_md");
 }
 
-std::vector<std::pair<std::string, std::string>> keyUnits()
-{
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const Key& k : keyTable()) out.emplace_back(k.name, *k.unit ? k.unit : "1");
-    return out;
-}
+std::vector<std::pair<std::string, std::string>> keyUnits() { return core::run::keyUnits(keyTable()); }
 
 } // namespace shear_md
