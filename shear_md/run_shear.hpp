@@ -79,6 +79,7 @@ public:
         if (config_.resume) {
             resumed = core::io::readCheckpointFile(checkpointPath(), counters);
             file_.emplace(core::io::H5File::openForAppend(config_.out + ".tmp"));
+            requireSameConfiguration(*file_);
         } else {
             file_.emplace(core::io::H5File::create(config_.out));
         }
@@ -111,6 +112,21 @@ public:
 
 private:
     std::string checkpointPath() const { return config_.out + ".checkpoint.h5"; }
+
+    /// A resumed run must continue the interrupted one: every key but the thread count and the
+    /// checkpoint interval (which do not change the results) must equal the value stored in the
+    /// partial output. @throws core::InputError naming the first key that differs
+    void requireSameConfiguration(const core::io::H5File& partial) const
+    {
+        for (const auto& [key, value] : resolvedKeys(config_)) {
+            if (key == "run.threads" || key == "run.checkpoint-interval") continue;
+            if (!partial.hasAttribute("/parameters", key)) continue;
+            const std::string stored = partial.stringAttribute("/parameters", key);
+            if (stored != value)
+                throw core::InputError("--resume: " + key + " = '" + value + "', but the interrupted run used '" + stored +
+                                       "'; resume with the configuration it was started with");
+        }
+    }
 
     /// LAMMPS reduced units of data files read or written: length packing.from-length-unit (d_L by
     /// default), mass ρ·length³, time such that k_n = 10⁴ (the anchors' convention).

@@ -40,6 +40,13 @@ grep -q "switch-on protocol (6 realisations" mstraight.log || fail "the measurin
 GRANTHERM_KILL_DURING_CHECKPOINT=30 "$exe" "${measure[@]}" --out mkilled.h5 > mkilled.log 2>&1
 code=$?
 [ $code -eq 137 ] || fail "the fault-injected measuring run was not killed (exit $code)"
+# Resuming with another configuration is refused (exit 2, the key named) and leaves the partial
+# output and the checkpoint as they were.
+"$exe" "${measure[@]}" --measure.fit-from 0.6 --out mkilled.h5 --resume > mchanged.log 2>&1
+code=$?
+[ $code -eq 2 ] || fail "resume with a changed key exited $code, not 2"
+grep -q "resume: measure.fit-from" mchanged.log || fail "the refused resume does not name the changed key"
+[ -f mkilled.h5.checkpoint.h5 ] || fail "the refused resume removed the checkpoint"
 "$exe" "${measure[@]}" --out mkilled.h5 --resume > mresumed.log || fail "resume of the measuring run failed"
 for group in /observables /results /curves; do
     h5diff --exclude-path /error_vs_time mstraight.h5 mkilled.h5 "$group" > /dev/null || fail "$group differs after kill -9 and resume of a measuring run"
