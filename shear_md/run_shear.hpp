@@ -113,9 +113,11 @@ public:
 private:
     std::string checkpointPath() const { return config_.out + ".checkpoint.h5"; }
 
-    /// A resumed run must continue the interrupted one: every key but the thread count and the
-    /// checkpoint interval (which do not change the results) must equal the value stored in the
-    /// partial output. @throws core::InputError naming the first key that differs
+    /// A resumed run must continue the interrupted one: every key must equal the value stored in
+    /// the partial output, except the checkpoint interval (no effect on results) and the thread
+    /// count (a different count changes only the rounding of the force sums, so a run may move to
+    /// another machine; it is then no longer bit-identical to an uninterrupted one).
+    /// @throws core::InputError naming the first key that differs
     void requireSameConfiguration(const core::io::H5File& partial) const
     {
         for (const auto& [key, value] : resolvedKeys(config_)) {
