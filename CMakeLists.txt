@@ -28,6 +28,7 @@ find_package(OpenMP COMPONENTS CXX)
 add_subdirectory(libcore)
 add_subdirectory(shear_md)
 add_subdirectory(edwards_anneal)
+add_subdirectory(compare)
 add_subdirectory(bench)
 
 if(GRANTHERM_BUILD_TESTS)

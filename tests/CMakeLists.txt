@@ -24,9 +24,12 @@ add_executable(unit_tests
   unit/anchor_state_test.cpp
   unit/jammed_energy_test.cpp
   unit/schedule_test.cpp
+  unit/energy_distribution_test.cpp
+  unit/compactivity_test.cpp
+  unit/ergodicity_test_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
-target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config GTest::gtest_main GSL::gsl HDF5::HDF5)
+target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib GTest::gtest_main GSL::gsl HDF5::HDF5)
 target_compile_definitions(unit_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

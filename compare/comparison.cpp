@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+/// compareSides: the shear distribution, E_final(T*), X_E, the ratio and the verdict.
+#include "comparison.hpp"
+
+#include <cmath>
+
+namespace compare {
+
+Comparison compareSides(std::vector<ShearInput> shear, std::vector<AnnealInput> anneal,
+                        const ComparisonSettings& settings)
+{
+    checkSameSystem(shear, anneal);
+    Comparison c;
+    c.settings = settings;
+
+    // Shear side: the pooled histogram; blocks are cut per file so none straddles two runs.
+    std::vector<double> pooled;
+    double weights = 0.0, weighted = 0.0;
+    for (const ShearInput& s : shear) {
+        pooled.insert(pooled.end(), s.energy.begin(), s.energy.end());
+        const EnergyDistribution own = energyDistribution(s.energy, settings.bins, settings.blocks, settings.coverage);
+        c.shearBlockMeans.insert(c.shearBlockMeans.end(), own.blockMeans.begin(), own.blockMeans.end());
+        const double w = 1.0 / (s.effectiveTemperatureError * s.effectiveTemperatureError);
+        weights += w;
+        weighted += w * s.effectiveTemperature;
+    }
+    c.distribution = energyDistribution(pooled, settings.bins, settings.blocks * static_cast<Index>(shear.size()),
+                                        settings.coverage);
+    c.effectiveTemperature = weighted / weights;
+    c.effectiveTemperatureError = 1.0 / std::sqrt(weights);
+    if (shear.size() == 1) { // an exact copy (avoids 1/√(1/σ²) roundoff)
+        c.effectiveTemperature = shear.front().effectiveTemperature;
+        c.effectiveTemperatureError = shear.front().effectiveTemperatureError;
+    }
+
+    // Anneal side: all leaves of all files, grouped by T*.
+    std::vector<Leaf> leaves;
+    for (const AnnealInput& a : anneal)
+        for (const Leaf& l : a.leaves) {
+            leaves.push_back(l);
+            c.leaves.push_back({l, a.path, isInside(c.distribution, l.energyFinal)});
+        }
+    c.ladder = groupByTemperature(leaves);
+    if (c.ladder.size() < 2)
+        throw core::InputError("the anneal files hold leaves at " + std::to_string(c.ladder.size()) +
+                               " distinct T*; E_final(T*) needs at least 2 (a T* ladder schedule)");
+    c.curveMethod = energyCurve(c.ladder).method();
+
+    c.compactivity = compactivity(c.ladder, c.shearBlockMeans, settings.replicas, settings.seed);
+    c.ratio = compactivityOverEffectiveTemperature(c.compactivity.value, c.compactivity.standardError,
+                                                   c.effectiveTemperature, c.effectiveTemperatureError);
+    c.verdict = ergodicityVerdict(c.ratio, settings.confidence);
+    c.shear = std::move(shear);
+    c.anneal = std::move(anneal);
+    return c;
+}
+
+} // namespace compare

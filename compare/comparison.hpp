@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+/// Comparison: every number of one ergodicity test, computed from the inputs of both sides.
+#pragma once
+
+#include "compactivity.hpp"
+#include "energy_distribution.hpp"
+#include "ergodicity_test.hpp"
+#include "inputs.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace compare {
+
+/// Settings of the statistics (compare's command-line options).
+struct ComparisonSettings {
+    Index bins = 30;              ///< histogram bins
+    Index blocks = 20;            ///< blocks of each shear energy series (errors, bootstrap)
+    double coverage = 0.95;       ///< central probability of the shear interval for the leaf test
+    double confidence = 0.95;     ///< confidence of the verdict
+    std::size_t replicas = 2000;  ///< bootstrap replicas
+    std::uint64_t seed = 1;       ///< bootstrap RNG seed
+};
+
+/// One leaf of the anneal and whether its E_final lies inside the shear distribution.
+struct LeafVerdict {
+    Leaf leaf;
+    std::string source; ///< the anneal file
+    bool inside;
+};
+
+struct Comparison {
+    ComparisonSettings settings;
+    std::vector<ShearInput> shear;
+    std::vector<AnnealInput> anneal;
+    EnergyDistribution distribution;   ///< of every shear series, pooled [J]
+    std::vector<double> shearBlockMeans; ///< the blocks of every series [J]
+    double effectiveTemperature = 0.0; ///< inverse-variance mean over the shear files [J]
+    double effectiveTemperatureError = 0.0;
+    std::vector<LadderPoint> ladder;   ///< E_final(T*) of all leaves [J]
+    std::string curveMethod;
+    Compactivity compactivity;
+    Ratio ratio{};
+    Verdict verdict{};
+    std::vector<LeafVerdict> leaves;
+};
+
+/// Checks that the inputs describe the same system, then computes every number.
+/// @throws core::InputError for disjoint systems or too little data
+Comparison compareSides(std::vector<ShearInput> shear, std::vector<AnnealInput> anneal,
+                        const ComparisonSettings& settings);
+
+} // namespace compare

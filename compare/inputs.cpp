@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+/// Reading shear_md and edwards_anneal outputs for compare, with clear errors for wrong inputs.
+#include "inputs.hpp"
+
+#include "core/io/h5_file.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace compare {
+
+namespace {
+
+// The layout versions this reader knows (shear_md kSchemaVersion, edwards_anneal's).
+constexpr std::int64_t kKnownSchemaVersion = 1;
+// φ of two packings of the same system agree to the packing protocol's tolerance (1e-4).
+constexpr double kPhiTolerance = 1e-3;
+
+void checkKind(const core::io::H5File& f, const std::string& path, const std::string& program)
+{
+    const std::string got = f.hasAttribute("/", "program") ? f.stringAttribute("/", "program") : "(none)";
+    if (got != program)
+        throw core::InputError(path + ": a file of the wrong kind: program = '" + got + "', expected '" + program + "'");
+    const std::int64_t version = f.intAttribute("/", "schema_version");
+    if (version != kKnownSchemaVersion)
+        throw core::InputError(path + ": schema_version " + std::to_string(version) + " is not known (this compare reads " +
+                               std::to_string(kKnownSchemaVersion) + ")");
+}
+
+double scalar(const core::io::H5File& f, const std::string& path, const std::string& object)
+{
+    if (!f.hasObject(object)) throw core::InputError(path + ": missing result " + object);
+    return f.readDoubles(object).values.at(0);
+}
+
+std::string codeVersion(const core::io::H5File& f)
+{
+    return f.hasAttribute("/", "code_version") ? f.stringAttribute("/", "code_version") : "unknown";
+}
+
+core::Index particles(const core::io::H5File& f, const std::string& path)
+{
+    if (!f.hasObject("/prepared")) throw core::InputError(path + ": missing /prepared (the particle count)");
+    return f.intAttribute("/prepared", "particles");
+}
+
+} // namespace
+
+ShearInput readShear(const std::string& path)
+{
+    const core::io::H5File f = core::io::H5File::openReadOnly(path);
+    checkKind(f, path, "shear_md");
+    ShearInput s;
+    s.path = path;
+    s.codeVersion = codeVersion(f);
+    s.particles = particles(f, path);
+    s.phi = scalar(f, path, "/results/phi");
+    // The permanent-probe estimate is the paper's; the switch-on one is used when it is the only one.
+    for (const char* name : {"all/T_eff", "all/T_eff_switch_on"}) {
+        if (f.hasObject(std::string("/results/") + name)) {
+            s.effectiveTemperatureName = name;
+            break;
+        }
+    }
+    if (s.effectiveTemperatureName.empty())
+        throw core::InputError(path + ": missing result /results/all/T_eff (and /results/all/T_eff_switch_on): "
+                                      "run shear_md with measure.msd = 1 and measure.probe-force or measure.switch-on-force");
+    s.effectiveTemperature = scalar(f, path, "/results/" + s.effectiveTemperatureName);
+    s.effectiveTemperatureError = scalar(f, path, "/results/" + s.effectiveTemperatureName + "_err");
+    if (!f.hasObject("/observables/elastic_energy/value"))
+        throw core::InputError(path + ": missing result /observables/elastic_energy (the energy series)");
+    s.energy = f.readDoubles("/observables/elastic_energy/value").values;
+    s.time = f.readDoubles("/observables/elastic_energy/time").values;
+    if (s.energy.size() < 4)
+        throw core::InputError(path + ": /observables/elastic_energy holds " + std::to_string(s.energy.size()) +
+                               " samples; at least 4 are needed");
+    return s;
+}
+
+AnnealInput readAnneal(const std::string& path)
+{
+    const core::io::H5File f = core::io::H5File::openReadOnly(path);
+    checkKind(f, path, "edwards_anneal");
+    AnnealInput a;
+    a.path = path;
+    a.codeVersion = codeVersion(f);
+    a.particles = particles(f, path);
+    a.phi = scalar(f, path, "/packing/phi");
+    if (!f.hasObject("/results/paths")) throw core::InputError(path + ": missing result /results/paths");
+    a.temperatureUnit = f.doubleAttribute("/paths", "temperature_unit");
+    for (const std::string& name : f.childNames("/results/paths")) {
+        const std::string group = "/results/paths/" + name;
+        if (f.intAttribute(group, "leaf") != 1) continue;
+        a.leaves.push_back({name, scalar(f, path, group + "/T_star"), scalar(f, path, group + "/E_final"),
+                            scalar(f, path, group + "/is_minimum") > 0.5});
+    }
+    if (a.leaves.empty()) throw core::InputError(path + ": missing result: no leaf path under /results/paths");
+    return a;
+}
+
+void checkSameSystem(const std::vector<ShearInput>& shear, const std::vector<AnnealInput>& anneal)
+{
+    struct System {
+        std::string path;
+        core::Index particles;
+        double phi;
+    };
+    std::vector<System> all;
+    for (const auto& s : shear) all.push_back({s.path, s.particles, s.phi});
+    for (const auto& a : anneal) all.push_back({a.path, a.particles, a.phi});
+    for (const System& s : all) {
+        const System& r = all.front();
+        if (s.particles != r.particles || std::abs(s.phi - r.phi) > kPhiTolerance) {
+            std::ostringstream m;
+            m << "disjoint systems: " << r.path << " has N = " << r.particles << ", phi = " << r.phi << " but " << s.path
+              << " has N = " << s.particles << ", phi = " << s.phi;
+            throw core::InputError(m.str());
+        }
+    }
+}
+
+} // namespace compare

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+/// compare: the ergodicity test X_E ≈ T_eff from shear_md and edwards_anneal outputs, as a report.
+#include "comparison.hpp"
+#include "inputs.hpp"
+#include "report.hpp"
+
+#include "core/types.hpp"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: compare --shear S.h5 [--shear ...] --anneal A.h5 [--anneal ...] --out DIR [options]\n"
+    "  --shear FILE       shear_md output with /results/all/T_eff (or T_eff_switch_on) and the\n"
+    "                     /observables/elastic_energy series (several: pooled)\n"
+    "  --anneal FILE      edwards_anneal output of a T* ladder (several: leaves pooled)\n"
+    "  --out DIR          report directory: summary.json, report.md, index.html, figures (PNG, SVG);\n"
+    "                     written to DIR.tmp and renamed, so a failed run leaves no DIR\n"
+    "  --bins N           histogram bins (30)\n"
+    "  --blocks N         blocks per shear energy series, for errors and the bootstrap (20)\n"
+    "  --coverage P       central probability of the shear interval for the leaf test (0.95)\n"
+    "  --confidence P     confidence of the verdict (0.95)\n"
+    "  --bootstrap N      bootstrap replicas (2000)\n"
+    "  --seed N           bootstrap seed (1)\n"
+    "exit codes: 0 done, 2 bad input (nothing written)\n";
+
+double parseNumber(const std::string& key, const std::string& text)
+{
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || text.empty()) throw core::InputError(key + " = '" + text + "' is not a number");
+    return v;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    namespace fs = std::filesystem;
+    std::vector<std::string> shearPaths, annealPaths;
+    std::string out;
+    compare::ComparisonSettings settings;
+    try {
+        for (int i = 1; i < argc; ++i) {
+            const std::string key = argv[i];
+            if (key == "--help" || key == "-h") {
+                std::cout << kUsage;
+                return 0;
+            }
+            if (i + 1 >= argc) throw core::InputError(key + " needs a value (or is unknown); see compare --help");
+            const std::string value = argv[++i];
+            if (key == "--shear") shearPaths.push_back(value);
+            else if (key == "--anneal") annealPaths.push_back(value);
+            else if (key == "--out") out = value;
+            else if (key == "--bins") settings.bins = static_cast<core::Index>(parseNumber(key, value));
+            else if (key == "--blocks") settings.blocks = static_cast<core::Index>(parseNumber(key, value));
+            else if (key == "--coverage") settings.coverage = parseNumber(key, value);
+            else if (key == "--confidence") settings.confidence = parseNumber(key, value);
+            else if (key == "--bootstrap") settings.replicas = static_cast<std::size_t>(parseNumber(key, value));
+            else if (key == "--seed") settings.seed = static_cast<std::uint64_t>(parseNumber(key, value));
+            else throw core::InputError("unknown option " + key + "; see compare --help");
+        }
+        if (shearPaths.empty()) throw core::InputError("missing --shear FILE");
+        if (annealPaths.empty()) throw core::InputError("missing --anneal FILE");
+        if (out.empty()) throw core::InputError("missing --out DIR");
+        if (!(settings.confidence > 0.0 && settings.confidence < 1.0))
+            throw core::InputError("--confidence must be in (0, 1)");
+        if (settings.replicas < 2) throw core::InputError("--bootstrap must be >= 2");
+        const fs::path parent = fs::absolute(fs::path(out)).parent_path();
+        if (!fs::is_directory(parent)) throw core::InputError("--out " + out + ": the directory " + parent.string() + " does not exist");
+
+        std::vector<compare::ShearInput> shear;
+        for (const auto& p : shearPaths) shear.push_back(compare::readShear(p));
+        std::vector<compare::AnnealInput> anneal;
+        for (const auto& p : annealPaths) anneal.push_back(compare::readAnneal(p));
+        const compare::Comparison c = compare::compareSides(std::move(shear), std::move(anneal), settings);
+
+        // All output goes to DIR.tmp first; only a complete report is renamed to DIR.
+        const fs::path tmp = out + ".tmp";
+        fs::remove_all(tmp);
+        fs::create_directories(tmp);
+        try {
+            compare::writeReport(c, tmp.string(), GRANTHERM_CODE_VERSION);
+            fs::remove_all(out);
+            fs::rename(tmp, out);
+        } catch (...) {
+            fs::remove_all(tmp);
+            throw;
+        }
+        std::cout << std::setprecision(4) << "X_E = " << c.compactivity.value << " +- " << c.compactivity.standardError
+                  << " J   T_eff = " << c.effectiveTemperature << " +- " << c.effectiveTemperatureError
+                  << " J   X_E/T_eff = " << c.ratio.value << " +- " << c.ratio.standardError << "\n"
+                  << "verdict: " << c.verdict.outcome << " at " << 100.0 * c.verdict.confidence << "% confidence\n"
+                  << "report: " << (fs::path(out) / "index.html").string() << " (and report.md, summary.json)\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "compare: error: " << e.what() << "\n";
+        return 2;
+    }
+}
