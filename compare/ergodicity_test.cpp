@@ -47,7 +47,8 @@ Compactivity compactivity(std::span<const LadderPoint> ladder, std::span<const d
         else
             ++x.failedReplicas;
     }
-    if (x.samples.size() >= 2) {
+    // No X_E of the data themselves: the replicas that found one do not make an error bar.
+    if (x.samples.size() >= 2 && std::isfinite(x.value)) {
         const double m = mean(x.samples);
         double q = 0.0;
         for (double s : x.samples) q += (s - m) * (s - m);

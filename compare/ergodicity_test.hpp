@@ -15,7 +15,7 @@ namespace compare {
 /// X_E = the T* with E_final(T*) = ⟨E⟩_shear and its bootstrap standard error.
 struct Compactivity {
     double value = 0.0;            ///< X_E [J]; NaN when ⟨E⟩_shear lies outside E_final(T*)
-    double standardError = 0.0;    ///< sd of the bootstrap replicas [J]
+    double standardError = 0.0;    ///< sd of the bootstrap replicas [J]; NaN when value is NaN
     std::size_t replicas = 0;      ///< bootstrap replicas drawn
     std::size_t failedReplicas = 0; ///< replicas whose ⟨E⟩ fell outside their curve (no X_E)
     std::vector<double> samples;   ///< X_E of the successful replicas [J]

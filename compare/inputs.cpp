@@ -5,6 +5,7 @@
 #include "core/io/h5_file.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace compare {
@@ -38,10 +39,26 @@ std::string codeVersion(const core::io::H5File& f)
     return f.hasAttribute("/", "code_version") ? f.stringAttribute("/", "code_version") : "unknown";
 }
 
-core::Index particles(const core::io::H5File& f, const std::string& path)
+// The system of a file, from its particles (both programs write /particles/all/radius and the
+// H5MD box; a run started from packing.from has no /prepared or /packing of its own): N and
+// φ = Σ 4πr³/3 / det(edges) of the first snapshot, one definition for both sides.
+struct SystemSize {
+    core::Index particles;
+    double phi;
+};
+
+SystemSize systemSize(const core::io::H5File& f, const std::string& path)
 {
-    if (!f.hasObject("/prepared")) throw core::InputError(path + ": missing /prepared (the particle count)");
-    return f.intAttribute("/prepared", "particles");
+    for (const char* object : {"/particles/all/radius", "/particles/all/box/edges/value"})
+        if (!f.hasObject(object)) throw core::InputError(path + ": missing " + object + " (the system's size)");
+    const std::vector<double> radius = f.readDoubles("/particles/all/radius").values;
+    const std::vector<double> e = f.readDoubles("/particles/all/box/edges/value").values;
+    if (e.size() < 9) throw core::InputError(path + ": /particles/all/box/edges/value holds no 3x3 frame");
+    const double volume = std::abs(e[0] * (e[4] * e[8] - e[5] * e[7]) - e[1] * (e[3] * e[8] - e[5] * e[6]) +
+                                   e[2] * (e[3] * e[7] - e[4] * e[6]));
+    double spheres = 0.0;
+    for (double r : radius) spheres += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    return {static_cast<core::Index>(radius.size()), spheres / volume};
 }
 
 } // namespace
@@ -53,8 +70,9 @@ ShearInput readShear(const std::string& path)
     ShearInput s;
     s.path = path;
     s.codeVersion = codeVersion(f);
-    s.particles = particles(f, path);
-    s.phi = scalar(f, path, "/results/phi");
+    const SystemSize size = systemSize(f, path);
+    s.particles = size.particles;
+    s.phi = size.phi;
     // The permanent-probe estimate is the paper's; the switch-on one is used when it is the only one.
     for (const char* name : {"all/T_eff", "all/T_eff_switch_on"}) {
         if (f.hasObject(std::string("/results/") + name)) {
@@ -84,8 +102,9 @@ AnnealInput readAnneal(const std::string& path)
     AnnealInput a;
     a.path = path;
     a.codeVersion = codeVersion(f);
-    a.particles = particles(f, path);
-    a.phi = scalar(f, path, "/packing/phi");
+    const SystemSize size = systemSize(f, path);
+    a.particles = size.particles;
+    a.phi = size.phi;
     if (!f.hasObject("/results/paths")) throw core::InputError(path + ": missing result /results/paths");
     a.temperatureUnit = f.doubleAttribute("/paths", "temperature_unit");
     for (const std::string& name : f.childNames("/results/paths")) {

@@ -4,10 +4,12 @@
 
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -182,7 +184,8 @@ void writeFigures(const Comparison& c, const std::string& dir)
     const double x = c.compactivity.value;
     g << "# gnuplot script written by compare; run in this directory: gnuplot figures.gp\n"
       << "Emean = " << c.distribution.mean << "\nElo = " << c.distribution.lowerQuantile << "\nEhi = "
-      << c.distribution.upperQuantile << "\nXE = " << (std::isfinite(x) ? x : -1.0) << "\nTeff = " << c.effectiveTemperature
+      << c.distribution.upperQuantile << "\nPtop = " << 1.1 * *std::max_element(c.distribution.density.begin(), c.distribution.density.end())
+      << "\nXE = " << (std::isfinite(x) ? x : -1.0) << "\nTeff = " << c.effectiveTemperature
       << "\n"
       << "do for [ext in \"png svg\"] {\n"
       << "  if (ext eq \"png\") { set terminal pngcairo size 900,600 enhanced font \",11\" } else { set terminal svg size 900,600 enhanced font \",11\" }\n"
@@ -194,7 +197,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  plot \"energy_distribution.dat\" u 1:2:4 w boxes lc rgb \"#3060c0\" t \"shear (" << 100.0 * c.distribution.coverage
       << "% band shaded)\", \\\n"
       << "       \"\" u 1:2:3 w yerrorbars lc rgb \"#203080\" pt 7 ps 0.4 t \"block-average error\", \\\n"
-      << "       \"leaves.dat\" u 1:(0):(0):(graph 1) w vectors nohead lc rgb \"#c03020\" dt 2 t \"E_{final} of the leaves\"\n"
+      << "       \"leaves.dat\" u 1:(0):(0):(Ptop) w vectors nohead lc rgb \"#c03020\" dt 2 t \"E_{final} of the leaves\"\n"
       << "  unset object 1\n"
       << "  set output \"energy_curve.\".ext\n"
       << "  set title \"E_{final}(T*) from the annealing ladder\"\n"
@@ -210,8 +213,11 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "}\n";
     g.close();
     const std::string command = "cd '" + dir + "' && gnuplot figures.gp > gnuplot.log 2>&1";
-    if (std::system(command.c_str()) != 0)
-        throw core::InputError("gnuplot failed (is gnuplot installed? scripts/install-deps); see " + dir + "/gnuplot.log");
+    if (std::system(command.c_str()) != 0) {
+        std::ifstream log(dir + "/gnuplot.log");
+        const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+        throw core::InputError("gnuplot failed (is gnuplot installed? scripts/install-deps): " + text.substr(0, 600));
+    }
 }
 
 } // namespace

@@ -75,3 +75,9 @@ add_test(NAME cli.anneal_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_resume.sh $<TARGET_FILE:edwards_anneal>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_anneal_resume)
 set_tests_properties(cli.anneal_bad_schedules cli.anneal_resume PROPERTIES LABELS cli TIMEOUT 300)
+
+# cli: compare — a tiny real study gives a complete report; bad inputs give exit code 2 and no output.
+add_test(NAME cli.compare_inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_inputs.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:edwards_anneal>
+                 $<TARGET_FILE:compare> ${CMAKE_CURRENT_BINARY_DIR}/cli_compare)
+set_tests_properties(cli.compare_inputs PROPERTIES LABELS cli TIMEOUT 300)
