@@ -2,7 +2,9 @@
 /// compareSides: the shear distribution, E_final(T*), X_E, the ratio and the verdict.
 #include "comparison.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace compare {
 
@@ -16,7 +18,12 @@ Comparison compareSides(std::vector<ShearInput> shear, std::vector<AnnealInput> 
     // Shear side: the pooled histogram; blocks are cut per file so none straddles two runs.
     std::vector<double> pooled;
     double weights = 0.0, weighted = 0.0;
-    for (const ShearInput& s : shear) {
+    if (!(settings.discard >= 0.0 && settings.discard < 1.0))
+        throw core::InputError("discard = " + std::to_string(settings.discard) + " must be in [0, 1)");
+    for (ShearInput& s : shear) {
+        const auto drop = static_cast<std::ptrdiff_t>(settings.discard * static_cast<double>(s.energy.size()));
+        s.energy.erase(s.energy.begin(), s.energy.begin() + drop);
+        s.time.erase(s.time.begin(), s.time.begin() + std::min<std::ptrdiff_t>(drop, std::ssize(s.time)));
         pooled.insert(pooled.end(), s.energy.begin(), s.energy.end());
         const EnergyDistribution own = energyDistribution(s.energy, settings.bins, settings.blocks, settings.coverage);
         c.shearBlockMeans.insert(c.shearBlockMeans.end(), own.blockMeans.begin(), own.blockMeans.end());

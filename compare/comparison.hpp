@@ -16,6 +16,7 @@ namespace compare {
 struct ComparisonSettings {
     Index bins = 30;              ///< histogram bins
     Index blocks = 20;            ///< blocks of each shear energy series (errors, bootstrap)
+    double discard = 0.0;         ///< fraction of each energy series dropped at its start (transient)
     double coverage = 0.95;       ///< central probability of the shear interval for the leaf test
     double confidence = 0.95;     ///< confidence of the verdict
     std::size_t replicas = 2000;  ///< bootstrap replicas

@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "                     written to DIR.tmp and renamed, so a failed run leaves no DIR\n"
     "  --bins N           histogram bins (30)\n"
     "  --blocks N         blocks per shear energy series, for errors and the bootstrap (20)\n"
+    "  --discard F        fraction of each energy series dropped at its start, the transient (0)\n"
     "  --coverage P       central probability of the shear interval for the leaf test (0.95)\n"
     "  --confidence P     confidence of the verdict (0.95)\n"
     "  --bootstrap N      bootstrap replicas (2000)\n"
@@ -64,6 +65,7 @@ int main(int argc, char** argv)
             else if (key == "--out") out = value;
             else if (key == "--bins") settings.bins = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--blocks") settings.blocks = static_cast<core::Index>(parseNumber(key, value));
+            else if (key == "--discard") settings.discard = parseNumber(key, value);
             else if (key == "--coverage") settings.coverage = parseNumber(key, value);
             else if (key == "--confidence") settings.confidence = parseNumber(key, value);
             else if (key == "--bootstrap") settings.replicas = static_cast<std::size_t>(parseNumber(key, value));

@@ -71,7 +71,7 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
       << "  \"shear_energy\": {\"mean\": " << number(shearMean) << ", \"mean_err\": " << number(c.distribution.meanError)
       << ", \"width\": " << number(c.distribution.width) << ", \"lower_quantile\": " << number(c.distribution.lowerQuantile)
       << ", \"upper_quantile\": " << number(c.distribution.upperQuantile) << ", \"coverage\": "
-      << number(c.distribution.coverage) << ", \"blocks\": " << c.shearBlockMeans.size() << "},\n"
+      << number(c.distribution.coverage) << ", \"blocks\": " << c.shearBlockMeans.size() << ", \"discarded_fraction\": " << number(c.settings.discard) << "},\n"
       << "  \"bootstrap\": {\"replicas\": " << c.compactivity.replicas << ", \"failed\": " << c.compactivity.failedReplicas
       << ", \"seed\": " << c.settings.seed << "},\n"
       << "  \"curve\": {\"interpolation\": " << quoted(c.curveMethod) << ", \"variable\": \"ln T*\", \"points\": [";
@@ -125,7 +125,8 @@ std::string reportText(const Comparison& c, bool html)
     r << "- X_E/T_eff = " << withError(c.ratio.value, c.ratio.standardError) << "\n";
     r << "- ⟨E⟩_shear = " << withError(c.distribution.mean, c.distribution.meanError) << " J, width (sd) "
       << c.distribution.width << " J, central " << 100.0 * c.distribution.coverage << "%: [" << c.distribution.lowerQuantile
-      << ", " << c.distribution.upperQuantile << "] J\n\n";
+      << ", " << c.distribution.upperQuantile << "] J (the first " << 100.0 * c.settings.discard
+      << "% of each series dropped as the transient)\n\n";
     r << "Measure tested: e^(−E/T*) over the stationary points of E, each weighted by 1/|det H| (Makse–Kurchan, "
          "physics.md §6.3 and §9); not the basin volume, not a flat measure. E_final(T*) is interpolated in ln T* ("
       << c.curveMethod << ").\n\n";
@@ -182,7 +183,22 @@ void writeFigures(const Comparison& c, const std::string& dir)
     // One gnuplot script, run once per terminal: the same figures as PNG and SVG.
     std::ofstream g = openOut(dir + "/figures.gp");
     const double x = c.compactivity.value;
+    // Ranges that show ⟨E⟩_shear, X_E and T_eff even when they lie outside the ladder.
+    double eLo = c.distribution.mean, eHi = c.distribution.mean;
+    double tLo = c.ladder.front().tStar, tHi = c.ladder.back().tStar;
+    for (const LadderPoint& q : c.ladder) {
+        const double err = std::isfinite(q.energyError) ? q.energyError : 0.0;
+        eLo = std::min(eLo, q.energyMean - err);
+        eHi = std::max(eHi, q.energyMean + err);
+    }
+    for (double t : {x, c.effectiveTemperature})
+        if (std::isfinite(t) && t > 0.0) {
+            tLo = std::min(tLo, t);
+            tHi = std::max(tHi, t);
+        }
+    const double pad = 0.05 * (eHi - eLo > 0.0 ? eHi - eLo : std::abs(eHi) + 1e-300);
     g << "# gnuplot script written by compare; run in this directory: gnuplot figures.gp\n"
+      << "Ymin = " << eLo - pad << "\nYmax = " << eHi + pad << "\nXmin = " << tLo / 1.5 << "\nXmax = " << tHi * 1.5 << "\n"
       << "Emean = " << c.distribution.mean << "\nElo = " << c.distribution.lowerQuantile << "\nEhi = "
       << c.distribution.upperQuantile << "\nPtop = " << 1.1 * *std::max_element(c.distribution.density.begin(), c.distribution.density.end())
       << "\nXE = " << (std::isfinite(x) ? x : -1.0) << "\nTeff = " << c.effectiveTemperature
@@ -192,6 +208,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  set output \"energy_distribution.\".ext\n"
       << "  set title \"Shear energy distribution and annealed E_{final}\"\n"
       << "  set xlabel \"E [J]\"; set ylabel \"probability density [J^{-1}]\"; unset logscale\n"
+      << "  set format x \"%.4g\"; set format y \"%.3g\"; set autoscale\n"
       << "  set style fill transparent solid 0.3; set key top right\n"
       << "  set object 1 rect from Elo, graph 0 to Ehi, graph 1 fc rgb \"#dddddd\" fs solid 0.4 behind\n"
       << "  plot \"energy_distribution.dat\" u 1:2:4 w boxes lc rgb \"#3060c0\" t \"shear (" << 100.0 * c.distribution.coverage
@@ -202,6 +219,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  set output \"energy_curve.\".ext\n"
       << "  set title \"E_{final}(T*) from the annealing ladder\"\n"
       << "  set xlabel \"T* [J]\"; set ylabel \"E_{final} [J]\"; set logscale x; set format x \"%.0e\"; set key bottom right\n"
+      << "  set format y \"%.6g\"; set xrange [Xmin:Xmax]; set yrange [Ymin:Ymax]\n"
       << "  set arrow 1 from graph 0, first Emean to graph 1, first Emean nohead lc rgb \"#3060c0\"\n"
       << "  if (XE > 0) { set arrow 2 from XE, graph 0 to XE, graph 1 nohead lc rgb \"#c03020\" lw 2 } else { unset arrow 2 }\n"
       << "  if (Teff > 0) { set arrow 3 from Teff, graph 0 to Teff, graph 1 nohead lc rgb \"#208020\" dt 2 } else { unset arrow 3 }\n"
