@@ -40,8 +40,9 @@ TEST(CompactivityBootstrap, StandardErrorMatchesTheDeltaMethodOfTheSameData)
     std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
     gsl_rng_set(rng.get(), 7);
     // Ladder: E = a + b ln T* at T* = 1e-6·2^i, 8 seeds each with spread 2e-6 J; shear: 200 block
-    // means of spread 5e-6 J around the value midway (in ln T*) between nodes 3 and 4. Both
-    // sources contribute comparably, so dropping either from the bootstrap fails the test.
+    // means of spread 1e-5 J around the value midway (in ln T*) between nodes 3 and 4. The two
+    // sources contribute comparably (checked: without the seed resampling the error drops by
+    // more than 25%, far outside the tolerance), so dropping either from the bootstrap fails.
     const double a = 1e-3, b = 1e-4;
     std::vector<compare::LadderPoint> ladder;
     for (int i = 0; i < 7; ++i) {
@@ -52,7 +53,7 @@ TEST(CompactivityBootstrap, StandardErrorMatchesTheDeltaMethodOfTheSameData)
     }
     std::vector<double> blocks;
     const double target = a + b * std::log(1e-6 * std::pow(2.0, 3.5));
-    for (int k = 0; k < 200; ++k) blocks.push_back(target + gsl_ran_gaussian(rng.get(), 5e-6));
+    for (int k = 0; k < 200; ++k) blocks.push_back(target + gsl_ran_gaussian(rng.get(), 1e-5));
 
     const compare::Compactivity x = compare::compactivity(ladder, blocks, kReplicas, 11);
     ASSERT_TRUE(std::isfinite(x.value));
