@@ -127,6 +127,13 @@ std::string reportText(const Comparison& c, bool html)
       << c.distribution.width << " J, central " << 100.0 * c.distribution.coverage << "%: [" << c.distribution.lowerQuantile
       << ", " << c.distribution.upperQuantile << "] J (the first " << 100.0 * c.settings.discard
       << "% of each series dropped as the transient)\n\n";
+    std::size_t minima = 0;
+    for (const LeafVerdict& l : c.leaves) minima += l.leaf.isMinimum ? 1 : 0;
+    r << "Leaves that end on a minimum of E: " << minima << " of " << c.leaves.size()
+      << (minima < c.leaves.size() ? " — the others end on saddles or before force balance (E_J > 0), so E_final(T*) "
+                                     "is not a converged curve of minima and X_E inherits that"
+                                   : "")
+      << ".\n\n";
     r << "Measure tested: e^(−E/T*) over the stationary points of E, each weighted by 1/|det H| (Makse–Kurchan, "
          "physics.md §6.3 and §9); not the basin volume, not a flat measure. E_final(T*) is interpolated in ln T* ("
       << c.curveMethod << ").\n\n";
