@@ -61,18 +61,25 @@ SystemSize systemSize(const core::io::H5File& f, const std::string& path)
     return {static_cast<core::Index>(radius.size()), spheres / volume};
 }
 
+// The parts both kinds of input share: the kind check, the file, its code version and its system.
+template <class Input>
+void readIdentity(const core::io::H5File& f, const std::string& path, const std::string& program, Input& in)
+{
+    checkKind(f, path, program);
+    in.path = path;
+    in.codeVersion = codeVersion(f);
+    const SystemSize size = systemSize(f, path);
+    in.particles = size.particles;
+    in.phi = size.phi;
+}
+
 } // namespace
 
 ShearInput readShear(const std::string& path)
 {
     const core::io::H5File f = core::io::H5File::openReadOnly(path);
-    checkKind(f, path, "shear_md");
     ShearInput s;
-    s.path = path;
-    s.codeVersion = codeVersion(f);
-    const SystemSize size = systemSize(f, path);
-    s.particles = size.particles;
-    s.phi = size.phi;
+    readIdentity(f, path, "shear_md", s);
     // The permanent-probe estimate is the paper's; the switch-on one is used when it is the only one.
     for (const char* name : {"all/T_eff", "all/T_eff_switch_on"}) {
         if (f.hasObject(std::string("/results/") + name)) {
@@ -98,13 +105,8 @@ ShearInput readShear(const std::string& path)
 AnnealInput readAnneal(const std::string& path)
 {
     const core::io::H5File f = core::io::H5File::openReadOnly(path);
-    checkKind(f, path, "edwards_anneal");
     AnnealInput a;
-    a.path = path;
-    a.codeVersion = codeVersion(f);
-    const SystemSize size = systemSize(f, path);
-    a.particles = size.particles;
-    a.phi = size.phi;
+    readIdentity(f, path, "edwards_anneal", a);
     if (!f.hasObject("/results/paths")) throw core::InputError(path + ": missing result /results/paths");
     a.temperatureUnit = f.doubleAttribute("/paths", "temperature_unit");
     for (const std::string& name : f.childNames("/results/paths")) {

@@ -21,26 +21,14 @@ system=(--particles.count 64 --packing.phi 0.68 --contact.friction 0)
     --measure.probe-force 1e-3 --out shear.h5 > shear.log || fail "shear run failed"
 "$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.002 --output.samples 20 \
     --out noteff.h5 > noteff.log || fail "shear run without T_eff failed"
-cat > ladder.ini <<'INI'
-[schedule]
-sample-every = 100
-[path a1]
-seed = 1
-segment = steps=300 T_star=1e-3 T_aux=1e-2
-segment = steps=600 T_aux=->1e-12
-[path a2]
-seed = 2
-segment = steps=300 T_star=1e-3 T_aux=1e-2
-segment = steps=600 T_aux=->1e-12
-[path b1]
-seed = 1
-segment = steps=300 T_star=1e-1 T_aux=1e-2
-segment = steps=600 T_aux=->1e-12
-[path b2]
-seed = 2
-segment = steps=300 T_star=1e-1 T_aux=1e-2
-segment = steps=600 T_aux=->1e-12
-INI
+# Two T* (in units of E/N) with two seeds each.
+printf '[schedule]\nsample-every = 100\n' > ladder.ini
+for t in 1e-3 1e-1; do
+    for s in 1 2; do
+        printf '[path T%s_s%s]\nseed = %s\nsegment = steps=300 T_star=%s T_aux=1e-2\nsegment = steps=600 T_aux=->1e-12\n' \
+            "$t" "$s" "$s" "$t" >> ladder.ini
+    done
+done
 "$anneal" --schedule ladder.ini --particles.count 64 --packing.phi 0.68 --packing.from prep.h5 --out anneal.h5 > anneal.log \
     || fail "anneal failed"
 "$shear" --particles.count 64 --packing.phi 0.72 --contact.friction 0 --run.stages prepare --out other.h5 \
