@@ -116,6 +116,11 @@ AnnealInput readAnneal(const std::string& path)
                             scalar(f, path, group + "/is_minimum") > 0.5});
     }
     if (a.leaves.empty()) throw core::InputError(path + ": missing result: no leaf path under /results/paths");
+    for (const std::string& name : f.childNames("/paths")) {
+        const std::string group = "/paths/" + name;
+        if (!f.hasObject(group + "/E/value") || !f.hasObject(group + "/T_aux/value")) continue;
+        a.paths.push_back({name, f.readDoubles(group + "/T_aux/value").values, f.readDoubles(group + "/E/value").values});
+    }
     return a;
 }
 

@@ -25,6 +25,14 @@ struct ShearInput {
     std::vector<double> time;             ///< its sampling times [s]
 };
 
+/// E along one annealing path (edwards_anneal /paths/<name>/{T_aux,E}/value), for the paper's
+/// annealing figure.
+struct AnnealPath {
+    std::string name;
+    std::vector<double> auxiliaryTemperature; ///< T_aux at each sample [J]
+    std::vector<double> energy;               ///< E at each sample [J]
+};
+
 /// What compare takes from one edwards_anneal output.
 struct AnnealInput {
     std::string path;
@@ -33,6 +41,7 @@ struct AnnealInput {
     double phi = 0.0;               ///< volume fraction of the prepared packing [1]
     double temperatureUnit = 0.0;   ///< the schedule's temperature unit [J]
     std::vector<Leaf> leaves;       ///< every path with attribute leaf = 1
+    std::vector<AnnealPath> paths;  ///< every path (leaves and branches) with its E series
 };
 
 /// @throws core::InputError naming the file: not HDF5, `program` ≠ shear_md, an unknown

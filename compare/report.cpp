@@ -152,6 +152,8 @@ std::string reportText(const Comparison& c, bool html)
     r << "\n";
     r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of "
                                        "every annealed leaf");
+    r << figure("annealing_paths", "E against T_aux along every annealing path, with the shear distribution "
+                                   "beside it on the same E axis (the paper's annealing figure)");
     r << figure("energy_curve", "E_final(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
     r << (html ? "<p>" : "") << "Inputs:\n\n";
     for (const ShearInput& s : c.shear) r << "- shear " << s.path << " (" << s.codeVersion << ")\n";
@@ -173,6 +175,16 @@ void writeFigures(const Comparison& c, const std::string& dir)
         for (const LeafVerdict& v : c.leaves)
             l << v.leaf.energyFinal << " " << v.leaf.tStar << " " << (v.inside ? 1 : 0) << " " << (v.leaf.isMinimum ? 1 : 0)
               << " " << v.leaf.name << "\n";
+        // One gnuplot data block per path (blocks separated by two blank lines, addressed by index).
+        std::ofstream a = openOut(dir + "/anneal_paths.dat");
+        a << "# T_aux[J] E[J], one block per annealing path\n";
+        for (const AnnealInput& in : c.anneal)
+            for (const AnnealPath& path : in.paths) {
+                a << "# " << in.path << " " << path.name << "\n";
+                for (std::size_t i = 0; i < path.energy.size() && i < path.auxiliaryTemperature.size(); ++i)
+                    if (path.auxiliaryTemperature[i] > 0.0) a << path.auxiliaryTemperature[i] << " " << path.energy[i] << "\n";
+                a << "\n\n";
+            }
         std::ofstream p = openOut(dir + "/energy_curve.dat");
         p << "# T_star[J] E_final_mean[J] E_final_err[J] seeds\n";
         for (const LadderPoint& q : c.ladder)
@@ -203,9 +215,21 @@ void writeFigures(const Comparison& c, const std::string& dir)
             tLo = std::min(tLo, t);
             tHi = std::max(tHi, t);
         }
+    // The annealing figure's E axis: every path sample and the whole shear histogram.
+    std::size_t paths = 0;
+    double pathLo = c.distribution.edges.front(), pathHi = c.distribution.edges.back();
+    for (const AnnealInput& in : c.anneal)
+        for (const AnnealPath& path : in.paths) {
+            ++paths;
+            for (double e : path.energy) {
+                pathLo = std::min(pathLo, e);
+                pathHi = std::max(pathHi, e);
+            }
+        }
     const double pad = 0.05 * (eHi - eLo > 0.0 ? eHi - eLo : std::abs(eHi) + 1e-300);
     g << "# gnuplot script written by compare; run in this directory: gnuplot figures.gp\n"
-      << "Ymin = " << eLo - pad << "\nYmax = " << eHi + pad << "\nXmin = " << tLo / 1.5 << "\nXmax = " << tHi * 1.5 << "\n"
+      << "NP = " << paths << "\nPlo = " << pathLo << "\nPhi = " << pathHi
+      << "\nYmin = " << eLo - pad << "\nYmax = " << eHi + pad << "\nXmin = " << tLo / 1.5 << "\nXmax = " << tHi * 1.5 << "\n"
       << "Emean = " << c.distribution.mean << "\nElo = " << c.distribution.lowerQuantile << "\nEhi = "
       << c.distribution.upperQuantile << "\nPtop = " << 1.1 * *std::max_element(c.distribution.density.begin(), c.distribution.density.end())
       << "\nXE = " << (std::isfinite(x) ? x : -1.0) << "\nTeff = " << c.effectiveTemperature
@@ -235,6 +259,19 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "       NaN w l lc rgb \"#3060c0\" t \"<E>_{shear}\", NaN w l lc rgb \"#c03020\" lw 2 t \"X_E\", \\\n"
       << "       NaN w l lc rgb \"#208020\" dt 2 t \"T_{eff}\"\n"
       << "  unset arrow 1; unset arrow 2; unset arrow 3; unset logscale x; set format x \"%g\"\n"
+      // The paper's annealing figure: E against T_aux along each path (T_aux falls to the right),
+      // with the shear distribution beside it on the same E axis.
+      << "  set output \"annealing_paths.\".ext\n"
+      << "  set yrange [*:*]; set xrange [*:*]; set autoscale; unset title\n"
+      << "  set bmargin 4; set tmargin 3\n"
+      << "  set multiplot layout 1,2 title \"Annealing paths and the shear energy distribution\"\n"
+      << "  set size 0.7,1; set origin 0,0; set logscale x; set xrange [*:*] reverse; set format x \"%.0e\"\n"
+      << "  set xlabel \"T_{aux} [J]\"; set ylabel \"E [J]\"; set format y \"%.4g\"; set yrange [Plo:Phi]\n"
+      << "  if (NP > 0) { plot for [i=0:NP-1] \"anneal_paths.dat\" index i u 1:2 w l notitle } else { plot NaN notitle }\n"
+      << "  set size 0.3,1; set origin 0.7,0; unset logscale x; set xrange [*:*] noreverse; set format x \"\"\n"
+      << "  set xlabel \"p(E), linear\"; set ylabel \"\"; set format y \"\"\n"
+      << "  plot \"energy_distribution.dat\" u ($2/2):1:(0):2:($1-$4/2):($1+$4/2) w boxxyerror lc rgb \"#3060c0\" t \"shear\"\n"
+      << "  unset multiplot; set size 1,1; set origin 0,0; set bmargin; set tmargin; set yrange [*:*]; set format y \"%g\"\n"
       << "}\n";
     g.close();
     const std::string command = "cd '" + dir + "' && gnuplot figures.gp > gnuplot.log 2>&1";
