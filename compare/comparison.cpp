@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 namespace compare {
@@ -57,6 +58,21 @@ Comparison compareSides(std::vector<ShearInput> shear, std::vector<AnnealInput> 
     c.ratio = compactivityOverEffectiveTemperature(c.compactivity.value, c.compactivity.standardError,
                                                    c.effectiveTemperature, c.effectiveTemperatureError);
     c.verdict = ergodicityVerdict(c.ratio, settings.confidence);
+    // Error against run time: the same bootstrap on prefixes of the first shear series (the ladder
+    // is kept whole), with a quarter of the replicas.
+    const ShearInput& first = shear.front();
+    for (double fraction : {0.125, 0.25, 0.5, 1.0}) {
+        const auto n = static_cast<Index>(fraction * static_cast<double>(first.energy.size()));
+        if (n < settings.blocks) continue;
+        const std::span<const double> prefix(first.energy.data(), static_cast<std::size_t>(n));
+        const EnergyDistribution part = energyDistribution(prefix, 1, settings.blocks, settings.coverage);
+        const Compactivity x = compactivity(c.ladder, part.blockMeans, std::max<std::size_t>(settings.replicas / 4, 2),
+                                            settings.seed);
+        const double time = first.time.size() == first.energy.size()
+                                ? first.time[static_cast<std::size_t>(n - 1)] - first.time.front()
+                                : std::nan("");
+        c.compactivityErrorVsTime.push_back({fraction, time, x.standardError});
+    }
     c.shear = std::move(shear);
     c.anneal = std::move(anneal);
     return c;

@@ -23,6 +23,13 @@ struct ComparisonSettings {
     std::uint64_t seed = 1;       ///< bootstrap RNG seed
 };
 
+/// The standard error of X_E when only a prefix of the (first) shear run is used.
+struct PrefixError {
+    double fraction;      ///< fraction of the energy series used [1]
+    double time;          ///< simulated time of that prefix [s]
+    double standardError; ///< bootstrap standard error of X_E [J]; NaN without a root
+};
+
 /// One leaf of the anneal and whether its E_final lies inside the shear distribution.
 struct LeafVerdict {
     Leaf leaf;
@@ -44,6 +51,7 @@ struct Comparison {
     Ratio ratio{};
     Verdict verdict{};
     std::vector<LeafVerdict> leaves;
+    std::vector<PrefixError> compactivityErrorVsTime; ///< X_E error on prefixes 1/8 … 1 of the first shear run
 };
 
 /// Checks that the inputs describe the same system, then computes every number.

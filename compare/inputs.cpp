@@ -96,6 +96,11 @@ ShearInput readShear(const std::string& path)
         throw core::InputError(path + ": missing result /observables/elastic_energy (the energy series)");
     s.energy = f.readDoubles("/observables/elastic_energy/value").values;
     s.time = f.readDoubles("/observables/elastic_energy/time").values;
+    // Error against run time, when shear_md wrote it (older or non-measuring runs have none).
+    if (f.hasObject("/results/error_vs_time/time") && f.hasObject("/results/error_vs_time/T_eff_err")) {
+        s.prefixTime = f.readDoubles("/results/error_vs_time/time").values;
+        s.prefixEffectiveTemperatureError = f.readDoubles("/results/error_vs_time/T_eff_err").values;
+    }
     if (s.energy.size() < 4)
         throw core::InputError(path + ": /observables/elastic_energy holds " + std::to_string(s.energy.size()) +
                                " samples; at least 4 are needed");

@@ -23,6 +23,8 @@ struct ShearInput {
     double effectiveTemperatureError = 0.0; ///< its standard error [J]
     std::vector<double> energy;           ///< /observables/elastic_energy/value [J]
     std::vector<double> time;             ///< its sampling times [s]
+    std::vector<double> prefixTime;       ///< /results/error_vs_time/time: run-time prefixes [s] (may be empty)
+    std::vector<double> prefixEffectiveTemperatureError; ///< T_eff_err on each prefix [J]
 };
 
 /// E along one annealing path (edwards_anneal /paths/<name>/{T_aux,E}/value), for the paper's

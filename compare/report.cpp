@@ -79,7 +79,12 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
         j << (i ? ", " : "") << "{\"T_star\": " << number(c.ladder[i].tStar) << ", \"E_final\": "
           << number(c.ladder[i].energyMean) << ", \"E_final_err\": " << number(c.ladder[i].energyError)
           << ", \"seeds\": " << c.ladder[i].energies.size() << "}";
-    j << "]},\n  \"leaves\": [";
+    j << "]},\n  \"X_E_err_vs_time\": [";
+    for (std::size_t i = 0; i < c.compactivityErrorVsTime.size(); ++i)
+        j << (i ? ", " : "") << "{\"fraction\": " << number(c.compactivityErrorVsTime[i].fraction) << ", \"time\": "
+          << number(c.compactivityErrorVsTime[i].time) << ", \"X_E_err\": " << number(c.compactivityErrorVsTime[i].standardError)
+          << "}";
+    j << "],\n  \"leaves\": [";
     for (std::size_t i = 0; i < c.leaves.size(); ++i) {
         const LeafVerdict& l = c.leaves[i];
         j << (i ? ",\n    " : "\n    ") << "{\"name\": " << quoted(l.leaf.name) << ", \"file\": " << quoted(l.source)
@@ -154,6 +159,8 @@ std::string reportText(const Comparison& c, bool html)
                                        "every annealed leaf");
     r << figure("annealing_paths", "E against T_aux along every annealing path, with the shear distribution "
                                    "beside it on the same E axis (the paper's annealing figure)");
+    r << figure("error_vs_time", "Relative standard errors of T_eff (shear_md's prefixes) and of X_E (the bootstrap "
+                                 "on prefixes of the shear run) against simulated run time");
     r << figure("energy_curve", "E_final(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
     r << (html ? "<p>" : "") << "Inputs:\n\n";
     for (const ShearInput& s : c.shear) r << "- shear " << s.path << " (" << s.codeVersion << ")\n";
@@ -185,6 +192,16 @@ void writeFigures(const Comparison& c, const std::string& dir)
                     if (path.auxiliaryTemperature[i] > 0.0) a << path.auxiliaryTemperature[i] << " " << path.energy[i] << "\n";
                 a << "\n\n";
             }
+        std::ofstream ev = openOut(dir + "/error_vs_time.dat");
+        ev << "# block 0: T_eff prefixes (shear_md): time[s] T_eff_err/T_eff; block 1: X_E prefixes: time[s] X_E_err/X_E\n";
+        const ShearInput& first = c.shear.front();
+        for (std::size_t i = 0; i < first.prefixTime.size() && i < first.prefixEffectiveTemperatureError.size(); ++i)
+            ev << first.prefixTime[i] << " " << first.prefixEffectiveTemperatureError[i] / first.effectiveTemperature << "\n";
+        ev << "\n\n";
+        for (const PrefixError& e : c.compactivityErrorVsTime)
+            if (std::isfinite(e.standardError) && std::isfinite(e.time) && e.time > 0.0)
+                ev << e.time << " " << e.standardError / c.compactivity.value << "\n";
+        ev << "\n\n";
         std::ofstream p = openOut(dir + "/energy_curve.dat");
         p << "# T_star[J] E_final_mean[J] E_final_err[J] seeds\n";
         for (const LadderPoint& q : c.ladder)
@@ -271,6 +288,13 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  set size 0.3,1; set origin 0.7,0; unset logscale x; set xrange [*:*] noreverse; set format x \"\"\n"
       << "  set xlabel \"p(E), linear\"; set ylabel \"\"; set format y \"\"\n"
       << "  plot \"energy_distribution.dat\" u ($2/2):1:(0):2:($1-$4/2):($1+$4/2) w boxxyerror lc rgb \"#3060c0\" t \"shear\"\n"
+      << "  unset multiplot; set size 1,1; set origin 0,0; set bmargin; set tmargin; set yrange [*:*]; set format y \"%g\"\n"
+      << "  set output \"error_vs_time.\".ext\n"
+      << "  set title \"Relative error against simulated run time (a slope of -1/2 once statistical)\"\n"
+      << "  set logscale xy; set xrange [*:*] noreverse; set format x \"%.0e\"; set format y \"%.2g\"\n"
+      << "  set xlabel \"shear run time [s]\"; set ylabel \"relative standard error\"; set key top right\n"
+      << "  plot \"error_vs_time.dat\" index 0 u 1:2 w lp pt 7 t \"T_{eff}\", \"\" index 1 u 1:2 w lp pt 5 t \"X_E\"\n"
+      << "  unset logscale; set format x \"%g\"\n"
       << "  unset multiplot; set size 1,1; set origin 0,0; set bmargin; set tmargin; set yrange [*:*]; set format y \"%g\"\n"
       << "}\n";
     g.close();

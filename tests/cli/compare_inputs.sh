@@ -45,7 +45,7 @@ done
     || fail "compare failed: $(cat compare.err)"
 [ -d report.tmp ] && fail "report.tmp left behind"
 for f in summary.json report.md index.html energy_distribution.png energy_distribution.svg energy_curve.png \
-         energy_curve.svg annealing_paths.png annealing_paths.svg; do
+         energy_curve.svg annealing_paths.png annealing_paths.svg error_vs_time.png error_vs_time.svg; do
     [ -s "report/$f" ] || fail "report/$f missing or empty"
 done
 grep -q '"T_eff": [-0-9.e]*,' report/summary.json || fail "T_eff is not a finite number: $(grep T_eff report/summary.json)"
