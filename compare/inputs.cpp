@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+/// Reading shear_md and edwards_anneal outputs for compare, with clear errors for wrong inputs.
+#include "inputs.hpp"
+
+#include "core/io/h5_file.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace compare {
+
+namespace {
+
+// The layout versions this reader knows (shear_md kSchemaVersion, edwards_anneal's).
+constexpr std::int64_t kKnownSchemaVersion = 1;
+// φ of two packings of the same system agree to the packing protocol's tolerance (1e-4).
+constexpr double kPhiTolerance = 1e-3;
+
+void checkKind(const core::io::H5File& f, const std::string& path, const std::string& program)
+{
+    const std::string got = f.hasAttribute("/", "program") ? f.stringAttribute("/", "program") : "(none)";
+    if (got != program)
+        throw core::InputError(path + ": a file of the wrong kind: program = '" + got + "', expected '" + program + "'");
+    const std::int64_t version = f.intAttribute("/", "schema_version");
+    if (version != kKnownSchemaVersion)
+        throw core::InputError(path + ": schema_version " + std::to_string(version) + " is not known (this compare reads " +
+                               std::to_string(kKnownSchemaVersion) + ")");
+}
+
+double scalar(const core::io::H5File& f, const std::string& path, const std::string& object)
+{
+    if (!f.hasObject(object)) throw core::InputError(path + ": missing result " + object);
+    return f.readDoubles(object).values.at(0);
+}
+
+std::string codeVersion(const core::io::H5File& f)
+{
+    return f.hasAttribute("/", "code_version") ? f.stringAttribute("/", "code_version") : "unknown";
+}
+
+// The system of a file, from its particles (both programs write /particles/all/radius and the
+// H5MD box; a run started from packing.from has no /prepared or /packing of its own): N and
+// φ = Σ 4πr³/3 / det(edges) of the first snapshot, one definition for both sides.
+struct SystemSize {
+    core::Index particles;
+    double phi;
+};
+
+SystemSize systemSize(const core::io::H5File& f, const std::string& path)
+{
+    for (const char* object : {"/particles/all/radius", "/particles/all/box/edges/value"})
+        if (!f.hasObject(object)) throw core::InputError(path + ": missing " + object + " (the system's size)");
+    const std::vector<double> radius = f.readDoubles("/particles/all/radius").values;
+    const std::vector<double> e = f.readDoubles("/particles/all/box/edges/value").values;
+    if (e.size() < 9) throw core::InputError(path + ": /particles/all/box/edges/value holds no 3x3 frame");
+    const double volume = std::abs(e[0] * (e[4] * e[8] - e[5] * e[7]) - e[1] * (e[3] * e[8] - e[5] * e[6]) +
+                                   e[2] * (e[3] * e[7] - e[4] * e[6]));
+    double spheres = 0.0;
+    for (double r : radius) spheres += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    return {static_cast<core::Index>(radius.size()), spheres / volume};
+}
+
+// The parts both kinds of input share: the kind check, the file, its code version and its system.
+template <class Input>
+void readIdentity(const core::io::H5File& f, const std::string& path, const std::string& program, Input& in)
+{
+    checkKind(f, path, program);
+    in.path = path;
+    in.codeVersion = codeVersion(f);
+    const SystemSize size = systemSize(f, path);
+    in.particles = size.particles;
+    in.phi = size.phi;
+}
+
+} // namespace
+
+ShearInput readShear(const std::string& path)
+{
+    const core::io::H5File f = core::io::H5File::openReadOnly(path);
+    ShearInput s;
+    readIdentity(f, path, "shear_md", s);
+    // The permanent-probe estimate is the paper's; the switch-on one is used when it is the only one.
+    for (const char* name : {"all/T_eff", "all/T_eff_switch_on"}) {
+        if (f.hasObject(std::string("/results/") + name)) {
+            s.effectiveTemperatureName = name;
+            break;
+        }
+    }
+    if (s.effectiveTemperatureName.empty())
+        throw core::InputError(path + ": missing result /results/all/T_eff (and /results/all/T_eff_switch_on): "
+                                      "run shear_md with measure.msd = 1 and measure.probe-force or measure.switch-on-force");
+    s.effectiveTemperature = scalar(f, path, "/results/" + s.effectiveTemperatureName);
+    s.effectiveTemperatureError = scalar(f, path, "/results/" + s.effectiveTemperatureName + "_err");
+    if (!f.hasObject("/observables/elastic_energy/value"))
+        throw core::InputError(path + ": missing result /observables/elastic_energy (the energy series)");
+    s.energy = f.readDoubles("/observables/elastic_energy/value").values;
+    s.time = f.readDoubles("/observables/elastic_energy/time").values;
+    // Error against run time, when shear_md wrote it (older or non-measuring runs have none).
+    if (f.hasObject("/results/error_vs_time/time") && f.hasObject("/results/error_vs_time/T_eff_err")) {
+        s.prefixTime = f.readDoubles("/results/error_vs_time/time").values;
+        s.prefixEffectiveTemperatureError = f.readDoubles("/results/error_vs_time/T_eff_err").values;
+    }
+    if (s.energy.size() < 4)
+        throw core::InputError(path + ": /observables/elastic_energy holds " + std::to_string(s.energy.size()) +
+                               " samples; at least 4 are needed");
+    return s;
+}
+
+AnnealInput readAnneal(const std::string& path)
+{
+    const core::io::H5File f = core::io::H5File::openReadOnly(path);
+    AnnealInput a;
+    readIdentity(f, path, "edwards_anneal", a);
+    if (!f.hasObject("/results/paths")) throw core::InputError(path + ": missing result /results/paths");
+    a.temperatureUnit = f.doubleAttribute("/paths", "temperature_unit");
+    for (const std::string& name : f.childNames("/results/paths")) {
+        const std::string group = "/results/paths/" + name;
+        if (f.intAttribute(group, "leaf") != 1) continue;
+        a.leaves.push_back({name, scalar(f, path, group + "/T_star"), scalar(f, path, group + "/E_final"),
+                            scalar(f, path, group + "/is_minimum") > 0.5});
+    }
+    if (a.leaves.empty()) throw core::InputError(path + ": missing result: no leaf path under /results/paths");
+    for (const std::string& name : f.childNames("/paths")) {
+        const std::string group = "/paths/" + name;
+        if (!f.hasObject(group + "/E/value") || !f.hasObject(group + "/T_aux/value")) continue;
+        a.paths.push_back({name, f.readDoubles(group + "/T_aux/value").values, f.readDoubles(group + "/E/value").values});
+    }
+    return a;
+}
+
+void checkSameSystem(const std::vector<ShearInput>& shear, const std::vector<AnnealInput>& anneal)
+{
+    struct System {
+        std::string path;
+        core::Index particles;
+        double phi;
+    };
+    std::vector<System> all;
+    for (const auto& s : shear) all.push_back({s.path, s.particles, s.phi});
+    for (const auto& a : anneal) all.push_back({a.path, a.particles, a.phi});
+    for (const System& s : all) {
+        const System& r = all.front();
+        if (s.particles != r.particles || std::abs(s.phi - r.phi) > kPhiTolerance) {
+            std::ostringstream m;
+            m << "disjoint systems: " << r.path << " has N = " << r.particles << ", phi = " << r.phi << " but " << s.path
+              << " has N = " << s.particles << ", phi = " << s.phi;
+            throw core::InputError(m.str());
+        }
+    }
+}
+
+} // namespace compare
