@@ -13,6 +13,7 @@
 #include "core/observe/thermo.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/run/progress_line.hpp"
+#include "core/run/resume_check.hpp"
 #include "core/run/results.hpp"
 #include "core/simulation.hpp"
 
@@ -116,6 +117,7 @@ public:
         if (config_.resume) {
             resumed = core::io::readCheckpointFile(checkpointPath(), counters);
             file_.emplace(core::io::H5File::openForAppend(config_.out + ".tmp"));
+            core::run::requireSameConfiguration(*file_, resolvedKeys(config_), {"run.checkpoint-interval"});
             if (!file_->hasObject("/prepared")) throw core::InputError("--resume: '" + config_.out + ".tmp' holds no /prepared state");
             prepared_ = core::io::readState(*file_, "/prepared");
             energyUnit_ = file_->doubleAttribute("/paths", "temperature_unit");

@@ -16,6 +16,7 @@
 #include "core/io/h5_state_archive.hpp"
 #include "core/io/h5md_writer.hpp"
 #include "core/io/lammps_data.hpp"
+#include "core/run/resume_check.hpp"
 #include "core/observe/block_average.hpp"
 #include "core/observe/einstein.hpp"
 #include "core/observe/linear_fit.hpp"
@@ -79,7 +80,9 @@ public:
         if (config_.resume) {
             resumed = core::io::readCheckpointFile(checkpointPath(), counters);
             file_.emplace(core::io::H5File::openForAppend(config_.out + ".tmp"));
-            requireSameConfiguration(*file_);
+            // The thread count may change (a run may move to another machine; only the rounding of
+            // the force sums changes, so it is then no longer bit-identical).
+            core::run::requireSameConfiguration(*file_, resolvedKeys(config_), {"run.threads", "run.checkpoint-interval"});
         } else {
             file_.emplace(core::io::H5File::create(config_.out));
         }
@@ -112,23 +115,6 @@ public:
 
 private:
     std::string checkpointPath() const { return config_.out + ".checkpoint.h5"; }
-
-    /// A resumed run must continue the interrupted one: every key must equal the value stored in
-    /// the partial output, except the checkpoint interval (no effect on results) and the thread
-    /// count (a different count changes only the rounding of the force sums, so a run may move to
-    /// another machine; it is then no longer bit-identical to an uninterrupted one).
-    /// @throws core::InputError naming the first key that differs
-    void requireSameConfiguration(const core::io::H5File& partial) const
-    {
-        for (const auto& [key, value] : resolvedKeys(config_)) {
-            if (key == "run.threads" || key == "run.checkpoint-interval") continue;
-            if (!partial.hasAttribute("/parameters", key)) continue;
-            const std::string stored = partial.stringAttribute("/parameters", key);
-            if (stored != value)
-                throw core::InputError("--resume: " + key + " = '" + value + "', but the interrupted run used '" + stored +
-                                       "'; resume with the configuration it was started with");
-        }
-    }
 
     /// LAMMPS reduced units of data files read or written: length packing.from-length-unit (d_L by
     /// default), mass ρ·length³, time such that k_n = 10⁴ (the anchors' convention).

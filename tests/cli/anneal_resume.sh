@@ -32,6 +32,12 @@ code=$?
 [ $code -eq 137 ] || fail "the fault-injected run was not killed (exit $code)"
 [ -f killed.h5 ] && fail "a killed run left a final output file"
 [ -f killed.h5.checkpoint.h5 ] || fail "the previous checkpoint did not survive the kill"
+# Resuming with another configuration is refused (exit 2, the key named), the checkpoint kept.
+"$exe" "${args[@]}" --sampler.omega-dt 0.1 --out killed.h5 --resume > changed.log 2>&1
+code=$?
+[ $code -eq 2 ] || fail "resume with a changed key exited $code, not 2"
+grep -q "resume: sampler.omega-dt" changed.log || fail "the refused resume does not name the changed key"
+[ -f killed.h5.checkpoint.h5 ] || fail "the refused resume removed the checkpoint"
 "$exe" "${args[@]}" --out killed.h5 --resume > resumed.log || fail "resume failed: $(tail -3 resumed.log)"
 grep -q "resuming from" resumed.log || fail "resume did not start from the checkpoint"
 for group in /paths /results /prepared; do
