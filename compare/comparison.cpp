@@ -53,6 +53,9 @@ Comparison compareSides(std::vector<ShearInput> shear, std::vector<AnnealInput> 
         throw core::InputError("the anneal files hold leaves at " + std::to_string(c.ladder.size()) +
                                " distinct T*; E_final(T*) needs at least 2 (a T* ladder schedule)");
     c.curveMethod = energyCurve(c.ladder).method();
+    double lowest = c.ladder.front().energyMean, highest = lowest;
+    for (const LadderPoint& p : c.ladder) lowest = std::min(lowest, p.energyMean), highest = std::max(highest, p.energyMean);
+    c.shearEnergyPosition = c.distribution.mean > highest ? "above" : c.distribution.mean < lowest ? "below" : "inside";
 
     c.compactivity = compactivity(c.ladder, c.shearBlockMeans, settings.replicas, settings.seed);
     c.ratio = compactivityOverEffectiveTemperature(c.compactivity.value, c.compactivity.standardError,

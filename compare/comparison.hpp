@@ -14,6 +14,7 @@ namespace compare {
 
 /// Settings of the statistics (compare's command-line options).
 struct ComparisonSettings {
+    EnergyKind energy = EnergyKind::Elastic; ///< which energy both sides are compared on
     Index bins = 30;              ///< histogram bins
     Index blocks = 20;            ///< blocks of each shear energy series (errors, bootstrap)
     double discard = 0.0;         ///< fraction of each energy series dropped at its start (transient)
@@ -52,6 +53,9 @@ struct Comparison {
     Verdict verdict{};
     std::vector<LeafVerdict> leaves;
     std::vector<PrefixError> compactivityErrorVsTime; ///< X_E error on prefixes 1/8 … 1 of the first shear run
+    /// Where ⟨E⟩_shear lies against the ladder's means: "inside" their range (X_E exists), "above"
+    /// every one (X_E beyond the hottest T*, if at all) or "below" every one.
+    std::string shearEnergyPosition;
 };
 
 /// Checks that the inputs describe the same system, then computes every number.

@@ -4,6 +4,7 @@
 
 #include "core/io/h5_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -75,7 +76,9 @@ void readIdentity(const core::io::H5File& f, const std::string& path, const std:
 
 } // namespace
 
-ShearInput readShear(const std::string& path)
+const char* nameOf(EnergyKind kind) { return kind == EnergyKind::Inherent ? "inherent" : "elastic"; }
+
+ShearInput readShear(const std::string& path, EnergyKind kind)
 {
     const core::io::H5File f = core::io::H5File::openReadOnly(path);
     ShearInput s;
@@ -92,22 +95,31 @@ ShearInput readShear(const std::string& path)
                                       "run shear_md with measure.msd = 1 and measure.probe-force or measure.switch-on-force");
     s.effectiveTemperature = scalar(f, path, "/results/" + s.effectiveTemperatureName);
     s.effectiveTemperatureError = scalar(f, path, "/results/" + s.effectiveTemperatureName + "_err");
-    if (!f.hasObject("/observables/elastic_energy/value"))
-        throw core::InputError(path + ": missing result /observables/elastic_energy (the energy series)");
-    s.energy = f.readDoubles("/observables/elastic_energy/value").values;
-    s.time = f.readDoubles("/observables/elastic_energy/time").values;
+    s.pressure = scalar(f, path, "/results/pressure");
+    s.shearRate = scalar(f, path, "/results/shear_rate");
+    const std::vector<double> radius = f.readDoubles("/particles/all/radius").values;
+    s.largeDiameter = 2.0 * *std::max_element(radius.begin(), radius.end());
+    s.energyName = kind == EnergyKind::Inherent ? "inherent_energy" : "elastic_energy";
+    const std::string series = "/observables/" + s.energyName;
+    if (!f.hasObject(series + "/value"))
+        throw core::InputError(path + ": missing result " + series + " (the energy series)" +
+                               (kind == EnergyKind::Inherent
+                                    ? ": run shear_md with measure.inherent-every > 0, or compare with --energy elastic"
+                                    : ""));
+    s.energy = f.readDoubles(series + "/value").values;
+    s.time = f.readDoubles(series + "/time").values;
     // Error against run time, when shear_md wrote it (older or non-measuring runs have none).
     if (f.hasObject("/results/error_vs_time/time") && f.hasObject("/results/error_vs_time/T_eff_err")) {
         s.prefixTime = f.readDoubles("/results/error_vs_time/time").values;
         s.prefixEffectiveTemperatureError = f.readDoubles("/results/error_vs_time/T_eff_err").values;
     }
     if (s.energy.size() < 4)
-        throw core::InputError(path + ": /observables/elastic_energy holds " + std::to_string(s.energy.size()) +
+        throw core::InputError(path + ": " + series + " holds " + std::to_string(s.energy.size()) +
                                " samples; at least 4 are needed");
     return s;
 }
 
-AnnealInput readAnneal(const std::string& path)
+AnnealInput readAnneal(const std::string& path, EnergyKind kind)
 {
     const core::io::H5File f = core::io::H5File::openReadOnly(path);
     AnnealInput a;
@@ -117,7 +129,10 @@ AnnealInput readAnneal(const std::string& path)
     for (const std::string& name : f.childNames("/results/paths")) {
         const std::string group = "/results/paths/" + name;
         if (f.intAttribute(group, "leaf") != 1) continue;
-        a.leaves.push_back({name, scalar(f, path, group + "/T_star"), scalar(f, path, group + "/E_final"),
+        const std::string energy = group + (kind == EnergyKind::Inherent ? "/E_inherent" : "/E_final");
+        if (!f.hasObject(energy))
+            throw core::InputError(path + ": missing result " + energy + " (an edwards_anneal older than the inherent structures?)");
+        a.leaves.push_back({name, scalar(f, path, group + "/T_star"), scalar(f, path, energy),
                             scalar(f, path, group + "/is_minimum") > 0.5});
     }
     if (a.leaves.empty()) throw core::InputError(path + ": missing result: no leaf path under /results/paths");

@@ -12,6 +12,19 @@
 
 namespace compare {
 
+/// Which energy the two sides are compared on.
+/// - Inherent: E of the inherent structures, the minima of E below each state: the
+///   shear series /observables/inherent_energy (shear_md measure.inherent-every) against each
+///   leaf's E_inherent. Both sides are then mechanically stable packings, the states Edwards'
+///   ensemble is about; the annealing leaves themselves are not minima (they freeze with residual
+///   forces, see edwards_anneal's is_minimum), and sheared states carry the rate's extra energy.
+/// - Elastic (the default): E as sampled, /observables/elastic_energy against each leaf's E_final
+///   (the paper's comparison and the E_final).
+enum class EnergyKind { Inherent, Elastic };
+
+/// "inherent" or "elastic".
+const char* nameOf(EnergyKind kind);
+
 /// What compare takes from one shear_md output (README "shear_md", results contract).
 struct ShearInput {
     std::string path;
@@ -21,8 +34,12 @@ struct ShearInput {
     std::string effectiveTemperatureName; ///< "all/T_eff" or "all/T_eff_switch_on"
     double effectiveTemperature = 0.0;    ///< T_eff [J]
     double effectiveTemperatureError = 0.0; ///< its standard error [J]
-    std::vector<double> energy;           ///< /observables/elastic_energy/value [J]
+    std::string energyName;               ///< the series compared: /observables/<energyName>
+    std::vector<double> energy;           ///< /observables/<energyName>/value [J]
     std::vector<double> time;             ///< its sampling times [s]
+    double pressure = 0.0;                ///< /results/pressure [Pa]: the scale of the dimensionless groups
+    double largeDiameter = 0.0;           ///< d_L = 2 max radius [m]
+    double shearRate = 0.0;               ///< /results/shear_rate [1/s]
     std::vector<double> prefixTime;       ///< /results/error_vs_time/time: run-time prefixes [s] (may be empty)
     std::vector<double> prefixEffectiveTemperatureError; ///< T_eff_err on each prefix [J]
 };
@@ -47,11 +64,11 @@ struct AnnealInput {
 };
 
 /// @throws core::InputError naming the file: not HDF5, `program` ≠ shear_md, an unknown
-///         schema_version, no T_eff (neither all/T_eff nor all/T_eff_switch_on), no energy series
-ShearInput readShear(const std::string& path);
+///         schema_version, no T_eff (neither all/T_eff nor all/T_eff_switch_on), no energy series of `kind`
+ShearInput readShear(const std::string& path, EnergyKind kind = EnergyKind::Elastic);
 /// @throws core::InputError naming the file: not HDF5, `program` ≠ edwards_anneal, an unknown
-///         schema_version, no /results/paths or no leaf
-AnnealInput readAnneal(const std::string& path);
+///         schema_version, no /results/paths, no leaf, or a leaf without the energy of `kind`
+AnnealInput readAnneal(const std::string& path, EnergyKind kind = EnergyKind::Elastic);
 
 /// @throws core::InputError when two inputs differ in particle count or in φ (by more than 1e-3
 ///         absolute: the packing protocol stops within 1e-4 of its target)

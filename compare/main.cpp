@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,17 @@ namespace {
 constexpr const char* kUsage =
     "usage: compare --shear S.h5 [--shear ...] --anneal A.h5 [--anneal ...] --out DIR [options]\n"
     "  --shear FILE       shear_md output with /results/all/T_eff (or T_eff_switch_on) and the\n"
-    "                     /observables/elastic_energy series (several: pooled)\n"
+    "                     energy series /observables/inherent_energy or elastic_energy (several: pooled)\n"
     "  --anneal FILE      edwards_anneal output of a T* ladder (several: leaves pooled)\n"
+    "  --anneal-shorter FILE  the same ladder annealed for a shorter time: the report's convergence check\n"
+    "  --target-strain S  extrapolate the error bars to a shear run of strain S (the paper-length study)\n"
+    "  --target-seeds K   ... and to K seeds per T* (default: as given)\n"
     "  --out DIR          report directory: summary.json, report.md, index.html, figures (PNG, SVG);\n"
     "                     written to DIR.tmp and renamed, so a failed run leaves no DIR\n"
+    "  --energy KIND      elastic (default): E as sampled (elastic_energy, each leaf's E_final), the\n"
+    "                     paper's comparison; inherent: E of the inherent structures on both sides\n"
+    "                     (shear_md measure.inherent-every, each leaf's E_inherent). The other kind is\n"
+    "                     the control, reported in DIR/<kind>/ when both inputs carry it\n"
     "  --bins N           histogram bins (30)\n"
     "  --blocks N         blocks per shear energy series, for errors and the bootstrap (20)\n"
     "  --discard F        fraction of each energy series dropped at its start, the transient (0)\n"
@@ -48,9 +56,11 @@ double parseNumber(const std::string& key, const std::string& text)
 int main(int argc, char** argv)
 {
     namespace fs = std::filesystem;
-    std::vector<std::string> shearPaths, annealPaths;
+    std::vector<std::string> shearPaths, annealPaths, shorterPaths;
+    compare::ReportContext context;
     std::string out;
     compare::ComparisonSettings settings;
+    settings.energy = compare::EnergyKind::Elastic;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string key = argv[i];
@@ -62,8 +72,15 @@ int main(int argc, char** argv)
             const std::string value = argv[++i];
             if (key == "--shear") shearPaths.push_back(value);
             else if (key == "--anneal") annealPaths.push_back(value);
+            else if (key == "--anneal-shorter") shorterPaths.push_back(value);
+            else if (key == "--target-strain") context.targetStrain = parseNumber(key, value);
+            else if (key == "--target-seeds") context.targetSeeds = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--out") out = value;
-            else if (key == "--bins") settings.bins = static_cast<core::Index>(parseNumber(key, value));
+            else if (key == "--energy") {
+                if (value == "inherent") settings.energy = compare::EnergyKind::Inherent;
+                else if (value == "elastic") settings.energy = compare::EnergyKind::Elastic;
+                else throw core::InputError("--energy = '" + value + "': allowed are inherent and elastic");
+            } else if (key == "--bins") settings.bins = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--blocks") settings.blocks = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--discard") settings.discard = parseNumber(key, value);
             else if (key == "--coverage") settings.coverage = parseNumber(key, value);
@@ -78,21 +95,52 @@ int main(int argc, char** argv)
         if (!(settings.confidence > 0.0 && settings.confidence < 1.0))
             throw core::InputError("--confidence must be in (0, 1)");
         if (settings.replicas < 2) throw core::InputError("--bootstrap must be >= 2");
+        if (!(context.targetStrain >= 0.0) || !std::isfinite(context.targetStrain)) throw core::InputError("--target-strain must be >= 0");
+        if (context.targetSeeds < 0) throw core::InputError("--target-seeds must be >= 0");
         const fs::path parent = fs::absolute(fs::path(out)).parent_path();
         if (!fs::is_directory(parent)) throw core::InputError("--out " + out + ": the directory " + parent.string() + " does not exist");
 
-        std::vector<compare::ShearInput> shear;
-        for (const auto& p : shearPaths) shear.push_back(compare::readShear(p));
-        std::vector<compare::AnnealInput> anneal;
-        for (const auto& p : annealPaths) anneal.push_back(compare::readAnneal(p));
+        const auto readAll = [&](compare::EnergyKind kind, const std::vector<std::string>& annealFiles) {
+            std::vector<compare::ShearInput> shear;
+            for (const auto& p : shearPaths) shear.push_back(compare::readShear(p, kind));
+            std::vector<compare::AnnealInput> anneal;
+            for (const auto& p : annealFiles) anneal.push_back(compare::readAnneal(p, kind));
+            return std::pair{std::move(shear), std::move(anneal)};
+        };
+        auto [shear, anneal] = readAll(settings.energy, annealPaths);
         const compare::Comparison c = compare::compareSides(std::move(shear), std::move(anneal), settings);
+        std::optional<compare::Comparison> shorter;
+        if (!shorterPaths.empty()) {
+            auto [s, a] = readAll(settings.energy, shorterPaths);
+            shorter = compare::compareSides(std::move(s), std::move(a), settings);
+            context.shorter = &*shorter;
+        }
+        // The control: the same test on the other energy, when both sides carry it.
+        compare::ComparisonSettings other = settings;
+        other.energy = settings.energy == compare::EnergyKind::Elastic ? compare::EnergyKind::Inherent : compare::EnergyKind::Elastic;
+        std::optional<compare::Comparison> control;
+        try {
+            auto [s, a] = readAll(other.energy, annealPaths);
+            control = compare::compareSides(std::move(s), std::move(a), other);
+            context.control = &*control;
+            context.controlDirectory = compare::nameOf(other.energy);
+        } catch (const core::InputError& e) {
+            context.controlNote = e.what();
+        }
 
         // All output goes to DIR.tmp first; only a complete report is renamed to DIR.
         const fs::path tmp = out + ".tmp";
         fs::remove_all(tmp);
         fs::create_directories(tmp);
         try {
-            compare::writeReport(c, tmp.string(), GRANTHERM_CODE_VERSION);
+            if (control) {
+                compare::ReportContext own;
+                own.targetStrain = context.targetStrain;
+                own.targetSeeds = context.targetSeeds;
+                fs::create_directories(tmp / context.controlDirectory);
+                compare::writeReport(*control, (tmp / context.controlDirectory).string(), GRANTHERM_CODE_VERSION, own);
+            }
+            compare::writeReport(c, tmp.string(), GRANTHERM_CODE_VERSION, context);
             fs::remove_all(out);
             fs::rename(tmp, out);
         } catch (...) {
@@ -102,7 +150,17 @@ int main(int argc, char** argv)
         std::cout << std::setprecision(4) << "X_E = " << c.compactivity.value << " +- " << c.compactivity.standardError
                   << " J   T_eff = " << c.effectiveTemperature << " +- " << c.effectiveTemperatureError
                   << " J   X_E/T_eff = " << c.ratio.value << " +- " << c.ratio.standardError << "\n"
-                  << "verdict: " << c.verdict.outcome << " at " << 100.0 * c.verdict.confidence << "% confidence\n"
+                  << "verdict: " << c.verdict.outcome << " at " << 100.0 * c.verdict.confidence << "% confidence (compared on "
+                  << compare::nameOf(settings.energy) << " energies; the shear energy lies " << c.shearEnergyPosition
+                  << " the ladder's range)\n";
+        if (control)
+            std::cout << "control on " << compare::nameOf(other.energy) << " energies: X_E = " << control->compactivity.value << " +- "
+                      << control->compactivity.standardError << " J, X_E/T_eff = " << control->ratio.value << " +- "
+                      << control->ratio.standardError << ", " << control->verdict.outcome << " (shear energy " << control->shearEnergyPosition << ")\n";
+        if (shorter)
+            std::cout << "shorter anneal: X_E = " << shorter->compactivity.value << " +- " << shorter->compactivity.standardError
+                      << " J, X_E/T_eff = " << shorter->ratio.value << " +- " << shorter->ratio.standardError << "\n";
+        std::cout
                   << "report: " << (fs::path(out) / "index.html").string() << " (and report.md, summary.json)\n";
         return 0;
     } catch (const std::exception& e) {

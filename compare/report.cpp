@@ -12,6 +12,8 @@
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace compare {
 
@@ -51,7 +53,130 @@ std::string withError(double x, double e)
     return s.str();
 }
 
-void writeSummary(const Comparison& c, const std::string& dir, const std::string& codeVersion)
+/// The errors of a longer study, from the error-against-run-time scaling: statistical errors fall
+/// as (run time)^(-1/2) and as (seeds)^(-1/2). X_E's variance is split into the ladder's part (a
+/// bootstrap over the seeds alone, the shear blocks held at their mean) and the shear's (the rest).
+struct Extrapolation {
+    bool available = false;
+    double runTime = 0.0, targetTime = 0.0;  ///< shear run time now and at the target [s]
+    Index seeds = 0, targetSeeds = 0;         ///< fewest seeds per T* now, and at the target
+    double effectiveTemperatureError = 0.0;   ///< σ(T_eff) at the target [J]
+    double ladderPart = 0.0, shearPart = 0.0; ///< σ(X_E) now from the seeds and from the shear [J]
+    double compactivityError = 0.0;           ///< σ(X_E) at the target [J]
+    double ratioError = 0.0;                  ///< σ(X_E/T_eff) at the target [1]
+    double logSlope = std::numeric_limits<double>::quiet_NaN(); ///< shear_md's measured d ln σ(T_eff)/d ln t
+};
+
+Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
+{
+    Extrapolation e;
+    const ShearInput& first = c.shear.front();
+    if (ctx.targetStrain <= 0.0 || !(first.shearRate > 0.0) || !std::isfinite(c.compactivity.value)) return e;
+    e.available = true;
+    e.runTime = !first.prefixTime.empty() ? first.prefixTime.back() : first.time.back() - first.time.front();
+    e.targetTime = ctx.targetStrain / first.shearRate;
+    e.seeds = static_cast<Index>(c.ladder.front().energies.size());
+    for (const LadderPoint& p : c.ladder) e.seeds = std::min(e.seeds, static_cast<Index>(p.energies.size()));
+    e.targetSeeds = ctx.targetSeeds > 0 ? ctx.targetSeeds : e.seeds;
+    const double timeScale = std::sqrt(e.runTime / e.targetTime);
+    const double seedScale = std::sqrt(static_cast<double>(e.seeds) / static_cast<double>(e.targetSeeds));
+    e.effectiveTemperatureError = c.effectiveTemperatureError * timeScale;
+    const std::vector<double> held(c.shearBlockMeans.size(), c.distribution.mean);
+    const Compactivity seedsOnly = compactivity(c.ladder, held, c.settings.replicas, c.settings.seed);
+    const double total = c.compactivity.standardError;
+    e.ladderPart = std::isfinite(seedsOnly.standardError) ? std::min(seedsOnly.standardError, total) : 0.0;
+    e.shearPart = std::sqrt(std::max(0.0, total * total - e.ladderPart * e.ladderPart));
+    e.compactivityError = std::hypot(e.ladderPart * seedScale, e.shearPart * timeScale);
+    e.ratioError = compactivityOverEffectiveTemperature(c.compactivity.value, e.compactivityError, c.effectiveTemperature,
+                                                        e.effectiveTemperatureError).standardError;
+    if (first.prefixTime.size() >= 2 && first.prefixEffectiveTemperatureError.size() == first.prefixTime.size()) {
+        const std::size_t a = first.prefixTime.size() / 2, b = first.prefixTime.size() - 1; // the later half: past the transient
+        e.logSlope = std::log(first.prefixEffectiveTemperatureError[b] / first.prefixEffectiveTemperatureError[a]) /
+                     std::log(first.prefixTime[b] / first.prefixTime[a]);
+    }
+    return e;
+}
+
+/// A table written as Markdown or as an HTML <table>.
+class Table {
+public:
+    explicit Table(std::vector<std::string> header) : header_(std::move(header)) {}
+    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+    std::string text(bool html) const
+    {
+        std::ostringstream t;
+        if (html) {
+            t << "<table>\n<tr>";
+            for (const auto& h : header_) t << "<th>" << h << "</th>";
+            t << "</tr>\n";
+            for (const auto& r : rows_) {
+                t << "<tr>";
+                for (const auto& cell : r) t << "<td>" << cell << "</td>";
+                t << "</tr>\n";
+            }
+            t << "</table>\n";
+            return t.str();
+        }
+        t << "|";
+        for (const auto& h : header_) t << " " << h << " |";
+        t << "\n|";
+        for (std::size_t k = 0; k < header_.size(); ++k) t << "---|";
+        t << "\n";
+        for (const auto& r : rows_) {
+            t << "|";
+            for (const auto& cell : r) t << " " << cell << " |";
+            t << "\n";
+        }
+        return t.str() + "\n";
+    }
+
+private:
+    std::vector<std::string> header_;
+    std::vector<std::vector<std::string>> rows_;
+};
+
+std::string show(double x, int digits = 4)
+{
+    if (!std::isfinite(x)) return "—";
+    std::ostringstream s;
+    s << std::setprecision(digits) << x;
+    return s.str();
+}
+
+std::string interval(double lo, double hi)
+{
+    std::ostringstream s;
+    s << "[" << show(lo) << ", " << show(hi) << "]";
+    return s.str();
+}
+
+/// The energy scale P d_L³ of the dimensionless groups T_eff/(P d³) and X_E/(P d³) [J].
+double energyScale(const Comparison& c)
+{
+    const ShearInput& s = c.shear.front();
+    return s.pressure * s.largeDiameter * s.largeDiameter * s.largeDiameter;
+}
+
+/// One sentence on what the verdict rests on, including the case without X_E.
+std::string verdictSentence(const Comparison& c)
+{
+    std::ostringstream r;
+    r << std::setprecision(4);
+    if (c.shearEnergyPosition == "above")
+        r << "⟨E⟩_shear lies above E_final(T*) at every T* of the ladder (up to " << c.ladder.back().tStar
+          << " J = " << c.ladder.back().tStar / c.effectiveTemperature
+          << " T_eff): no T* of the ladder reproduces the shear energy, so X_E is undetermined here";
+    else if (c.shearEnergyPosition == "below")
+        r << "⟨E⟩_shear lies below E_final(T*) at every T* of the ladder (down to " << c.ladder.front().tStar
+          << " J = " << c.ladder.front().tStar / c.effectiveTemperature
+          << " T_eff): no T* of the ladder reproduces the shear energy, so X_E is undetermined here";
+    else
+        r << "X_E/T_eff = " << withError(c.ratio.value, c.ratio.standardError) << ", z = " << show(c.verdict.zScore, 3)
+          << " against the critical " << show(c.verdict.zCritical, 3);
+    return r.str();
+}
+
+void writeSummary(const Comparison& c, const std::string& dir, const std::string& codeVersion, const ReportContext& ctx)
 {
     std::ofstream j = openOut(dir + "/summary.json");
     const double shearMean = c.distribution.mean;
@@ -68,6 +193,12 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
       << "  \"confidence\": " << number(c.verdict.confidence) << ",\n"
       << "  \"z_score\": " << number(c.verdict.zScore) << ",\n"
       << "  \"measure\": \"Makse-Kurchan: exp(-E/T*) over stationary points of E weighted by 1/|det H| (physics.md 6.3, 9)\",\n"
+      << "  \"energy\": " << quoted(c.shear.front().energyName) << ",\n"
+      << "  \"shear_energy_position\": " << quoted(c.shearEnergyPosition) << ",\n"
+      << "  \"dimensionless\": {\"energy_scale_P_d3\": " << number(energyScale(c)) << ", \"T_eff\": "
+      << number(c.effectiveTemperature / energyScale(c)) << ", \"T_eff_err\": " << number(c.effectiveTemperatureError / energyScale(c))
+      << ", \"X_E\": " << number(c.compactivity.value / energyScale(c)) << ", \"X_E_err\": "
+      << number(c.compactivity.standardError / energyScale(c)) << "},\n"
       << "  \"shear_energy\": {\"mean\": " << number(shearMean) << ", \"mean_err\": " << number(c.distribution.meanError)
       << ", \"width\": " << number(c.distribution.width) << ", \"lower_quantile\": " << number(c.distribution.lowerQuantile)
       << ", \"upper_quantile\": " << number(c.distribution.upperQuantile) << ", \"coverage\": "
@@ -92,7 +223,29 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
           << ", \"is_minimum\": " << (l.leaf.isMinimum ? "true" : "false")
           << ", \"inside_shear_distribution\": " << (l.inside ? "true" : "false") << "}";
     }
-    j << "],\n  \"inputs\": [";
+    j << "],\n";
+    if (ctx.control) {
+        const Comparison& k = *ctx.control;
+        j << "  \"control\": {\"energy\": " << quoted(k.shear.front().energyName) << ", \"report\": " << quoted(ctx.controlDirectory)
+          << ", \"X_E\": " << number(k.compactivity.value) << ", \"X_E_err\": " << number(k.compactivity.standardError)
+          << ", \"ratio\": " << number(k.ratio.value) << ", \"ratio_err\": " << number(k.ratio.standardError)
+          << ", \"verdict\": " << quoted(k.verdict.outcome) << ", \"shear_energy_position\": " << quoted(k.shearEnergyPosition) << "},\n";
+    } else {
+        j << "  \"control\": null,\n";
+    }
+    if (ctx.shorter) {
+        const Comparison& k = *ctx.shorter;
+        j << "  \"shorter_anneal\": {\"X_E\": " << number(k.compactivity.value) << ", \"X_E_err\": " << number(k.compactivity.standardError)
+          << ", \"ratio\": " << number(k.ratio.value) << ", \"verdict\": " << quoted(k.verdict.outcome)
+          << ", \"shear_energy_position\": " << quoted(k.shearEnergyPosition) << "},\n";
+    }
+    const Extrapolation e = extrapolate(c, ctx);
+    if (e.available)
+        j << "  \"extrapolated\": {\"shear_strain\": " << number(ctx.targetStrain) << ", \"shear_time\": " << number(e.targetTime)
+          << ", \"seeds\": " << e.targetSeeds << ", \"T_eff_err\": " << number(e.effectiveTemperatureError)
+          << ", \"X_E_err\": " << number(e.compactivityError) << ", \"ratio_err\": " << number(e.ratioError)
+          << ", \"X_E_err_ladder_now\": " << number(e.ladderPart) << ", \"X_E_err_shear_now\": " << number(e.shearPart) << "},\n";
+    j << "  \"inputs\": [";
     bool first = true;
     for (const ShearInput& s : c.shear) {
         j << (first ? "\n    " : ",\n    ") << "{\"kind\": \"shear\", \"file\": " << quoted(s.path)
@@ -109,63 +262,137 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
     j << "\n  ]\n}\n";
 }
 
-std::string reportText(const Comparison& c, bool html)
+std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
 {
     const auto figure = [&](const std::string& name, const std::string& caption) {
-        return html ? "<figure><img src=\"" + name + ".svg\" alt=\"" + caption + "\"><figcaption>" + caption +
+        return html ? "<figure><img src=\"" + name + ".svg\" alt=\"" + caption + "\" width=\"800\"><figcaption>" + caption +
                           "</figcaption></figure>\n"
                     : "![" + caption + "](" + name + ".png)\n\n" + caption + " (also `" + name + ".svg`).\n\n";
     };
+    const auto heading = [&](const std::string& text) { return html ? "<h2>" + text + "</h2>\n" : "## " + text + "\n\n"; };
+    const auto paragraph = [&](const std::string& text) { return html ? "<p>" + text + "</p>\n" : text + "\n\n"; };
+    const auto bold = [&](const std::string& text) { return html ? "<b>" + text + "</b>" : "**" + text + "**"; };
+    const bool inherent = c.shear.front().energyName == "inherent_energy";
+    const std::string energy = inherent ? "E of the inherent structures (the minimum of E below each state)" : "E as sampled";
+    const double scale = energyScale(c);
+    const std::string leafEnergy = inherent ? "E_inherent" : "E_final"; // what each leaf contributes
     std::ostringstream r;
     r << std::setprecision(4);
-    r << (html ? "<h1>" : "# ") << "Ergodicity test: compactivity X_E against T_eff" << (html ? "</h1>\n<p>" : "\n\n");
-    r << "Verdict: **" << c.verdict.outcome << "** at " << 100.0 * c.verdict.confidence << "% confidence (|X_E/T_eff − 1| "
-      << (c.verdict.outcome == "consistent" ? "≤ " : "vs ") << c.verdict.zCritical << " σ; z = " << c.verdict.zScore
-      << ").\n\n";
-    r << "- X_E = " << withError(c.compactivity.value, c.compactivity.standardError) << " J (bootstrap over seeds and "
-      << c.shearBlockMeans.size() << " shear blocks, " << c.compactivity.replicas << " replicas, "
-      << c.compactivity.failedReplicas << " without a root)\n";
-    r << "- T_eff = " << withError(c.effectiveTemperature, c.effectiveTemperatureError) << " J (shear_md "
-      << c.shear.front().effectiveTemperatureName << ")\n";
-    r << "- X_E/T_eff = " << withError(c.ratio.value, c.ratio.standardError) << "\n";
-    r << "- ⟨E⟩_shear = " << withError(c.distribution.mean, c.distribution.meanError) << " J, width (sd) "
-      << c.distribution.width << " J, central " << 100.0 * c.distribution.coverage << "%: [" << c.distribution.lowerQuantile
-      << ", " << c.distribution.upperQuantile << "] J (the first " << 100.0 * c.settings.discard
-      << "% of each series dropped as the transient)\n\n";
+    r << (html ? "<h1>" : "# ") << "Ergodicity test: compactivity X_E against T_eff" << (html ? "</h1>\n" : "\n\n");
+    {
+        std::ostringstream v;
+        v << "Verdict: " << bold(c.verdict.outcome) << " at " << 100.0 * c.verdict.confidence << "% confidence. "
+          << verdictSentence(c) << ". Both sides are compared on " << energy << ".";
+        r << paragraph(v.str());
+    }
+    Table key({"quantity", "value", "standard error", "unit", "/(P d_L³)"});
+    key.add({"T_eff (" + c.shear.front().effectiveTemperatureName + ")", show(c.effectiveTemperature), show(c.effectiveTemperatureError, 2), "J",
+             show(c.effectiveTemperature / scale, 3)});
+    key.add({"X_E", show(c.compactivity.value), show(c.compactivity.standardError, 2), "J", show(c.compactivity.value / scale, 3)});
+    key.add({"X_E/T_eff", show(c.ratio.value), show(c.ratio.standardError, 2), "1", ""});
+    key.add({"⟨E⟩_shear", show(c.distribution.mean), show(c.distribution.meanError, 2), "J", ""});
+    key.add({"width (sd) of E_shear", show(c.distribution.width), "", "J", ""});
+    key.add({"central " + show(100.0 * c.distribution.coverage, 3) + "% of E_shear",
+             interval(c.distribution.lowerQuantile, c.distribution.upperQuantile), "", "J", ""});
+    key.add({"pressure P", show(c.shear.front().pressure), "", "Pa", ""});
+    key.add({"d_L", show(c.shear.front().largeDiameter), "", "m", ""});
+    key.add({"shear rate", show(c.shear.front().shearRate), "", "1/s", ""});
+    r << key.text(html);
+    {
+        std::ostringstream m;
+        m << "X_E: bootstrap over the seeds of every T* and " << c.shearBlockMeans.size() << " shear blocks, " << c.compactivity.replicas
+          << " replicas, " << c.compactivity.failedReplicas << " without a root; the first " << 100.0 * c.settings.discard
+          << "% of each shear series is dropped as the transient. E_final(T*) is interpolated in ln T* (" << c.curveMethod << ").";
+        r << paragraph(m.str());
+    }
     std::size_t minima = 0;
     for (const LeafVerdict& l : c.leaves) minima += l.leaf.isMinimum ? 1 : 0;
-    r << "Leaves that end on a minimum of E: " << minima << " of " << c.leaves.size()
-      << (minima < c.leaves.size() ? " — the others end on saddles or before force balance (E_J > 0), so E_final(T*) "
-                                     "is not a converged curve of minima and X_E inherits that"
-                                   : "")
-      << ".\n\n";
-    r << "Measure tested: e^(−E/T*) over the stationary points of E, each weighted by 1/|det H| (Makse–Kurchan, "
-         "physics.md §6.3 and §9); not the basin volume, not a flat measure. E_final(T*) is interpolated in ln T* ("
-      << c.curveMethod << ").\n\n";
-    if (html) r << "</p>\n<pre>\n";
-    r << "| T* [J] | seeds | E_final [J] | SE [J] |\n|---|---|---|---|\n";
+    {
+        std::ostringstream m;
+        m << "Measure tested: e^(−E/T*) over the stationary points of E, each weighted by 1/|det H| (Makse–Kurchan, "
+             "physics.md §6.3 and §9); not the basin volume, not a flat measure. Annealing paths whose end is a minimum of E: "
+          << minima << " of " << c.leaves.size()
+          << (minima < c.leaves.size() ? "; the others end with residual forces (E_J > 0 as T_aux → 0: the slow modes of E_J "
+                                         "freeze) or on saddles, so the sampler realises that measure only approximately"
+                                       : "")
+          << ".";
+        r << paragraph(m.str());
+    }
+    if (ctx.shorter) {
+        const Comparison& k = *ctx.shorter;
+        r << heading("Convergence in annealing length");
+        Table t({"ladder", "X_E [J]", "X_E/T_eff", "⟨E⟩_shear against the ladder", "verdict"});
+        t.add({"this one", withError(c.compactivity.value, c.compactivity.standardError), withError(c.ratio.value, c.ratio.standardError),
+               c.shearEnergyPosition, c.verdict.outcome});
+        t.add({"annealed for a shorter time", withError(k.compactivity.value, k.compactivity.standardError),
+               withError(k.ratio.value, k.ratio.standardError), k.shearEnergyPosition, k.verdict.outcome});
+        r << t.text(html);
+        Table e({"T* [J]", leafEnergy + ", this ladder [J]", leafEnergy + ", shorter [J]", "shift / combined SE"});
+        for (const LadderPoint& p : c.ladder)
+            for (const LadderPoint& q : k.ladder)
+                if (std::abs(q.tStar - p.tStar) <= 1e-6 * p.tStar)
+                    e.add({show(p.tStar), withError(p.energyMean, p.energyError), withError(q.energyMean, q.energyError),
+                           show((p.energyMean - q.energyMean) / std::hypot(p.energyError, q.energyError), 2)});
+        r << e.text(html);
+        r << paragraph("A shift of many standard errors between the two annealing lengths means that E_final(T*) still depends on "
+                       "the annealing protocol: X_E is then a property of the protocol, not yet of the measure.");
+    }
+    if (ctx.control || !ctx.controlNote.empty()) {
+        const bool controlInherent = ctx.control && ctx.control->shear.front().energyName == "inherent_energy";
+        r << heading(std::string("Control: the same test on ") + (ctx.control ? (controlInherent ? "inherent structures" : "E as sampled") : "the other energy"));
+        if (ctx.control) {
+            const Comparison& k = *ctx.control;
+            std::ostringstream m;
+            m << "Verdict " << bold(k.verdict.outcome) << ": " << verdictSentence(k) << ". X_E = "
+              << withError(k.compactivity.value, k.compactivity.standardError) << " J, ⟨E⟩_shear = "
+              << withError(k.distribution.mean, k.distribution.meanError) << " J. The full report is in "
+              << (html ? "<a href=\"" + ctx.controlDirectory + "/index.html\">" + ctx.controlDirectory + "/</a>" : "`" + ctx.controlDirectory + "/`")
+              << ". " << (controlInherent ? "The inherent structures are the mechanically stable packings below each state: "
+                                             "the states Edwards' ensemble is about."
+                                           : "E as sampled is the paper's comparison.");
+            r << paragraph(m.str());
+        } else {
+            r << paragraph("Not computed: " + ctx.controlNote);
+        }
+    }
+    const Extrapolation e = extrapolate(c, ctx);
+    if (e.available) {
+        r << heading("Error bars at the paper's length");
+        std::ostringstream m;
+        m << "Statistical errors fall as (run time)^(−1/2) and (seeds)^(−1/2); shear_md's measured slope of ln σ(T_eff) against ln t "
+             "over the later half of the run is "
+          << show(e.logSlope, 2) << ". X_E's error now splits into " << show(e.ladderPart, 2) << " J from the ladder's seeds and "
+          << show(e.shearPart, 2) << " J from the shear blocks.";
+        r << paragraph(m.str());
+        Table t({"", "shear time [s]", "strain", "seeds per T*", "σ(T_eff) [J]", "σ(X_E) [J]", "σ(X_E/T_eff)"});
+        t.add({"this study", show(e.runTime, 3), show(e.runTime * c.shear.front().shearRate, 3), std::to_string(e.seeds),
+               show(c.effectiveTemperatureError, 2), show(c.compactivity.standardError, 2), show(c.ratio.standardError, 2)});
+        t.add({"paper length", show(e.targetTime, 3), show(ctx.targetStrain, 3), std::to_string(e.targetSeeds),
+               show(e.effectiveTemperatureError, 2), show(e.compactivityError, 2), show(e.ratioError, 2)});
+        r << t.text(html);
+    }
+    r << heading(leafEnergy + "(T*) from the ladder");
+    Table ladder({"T* [J]", "T*/T_eff", "seeds", leafEnergy + " [J]", "SE [J]"});
     for (const LadderPoint& p : c.ladder)
-        r << "| " << p.tStar << " | " << p.energies.size() << " | " << std::setprecision(8) << p.energyMean
-          << std::setprecision(3) << " | " << p.energyError << " |\n" << std::setprecision(4);
-    r << "\n| leaf | T* [J] | E_final [J] | minimum | inside the shear " << 100.0 * c.distribution.coverage
-      << "% |\n|---|---|---|---|---|\n";
+        ladder.add({show(p.tStar), show(p.tStar / c.effectiveTemperature, 3), std::to_string(p.energies.size()), show(p.energyMean, 6),
+                    show(p.energyError, 2)});
+    r << ladder.text(html);
+    Table leaves({"leaf", "T* [J]", leafEnergy + " [J]", "end state a minimum", "inside the shear " + show(100.0 * c.distribution.coverage, 3) + "%"});
     for (const LeafVerdict& l : c.leaves)
-        r << "| " << l.leaf.name << " | " << l.leaf.tStar << " | " << std::setprecision(8) << l.leaf.energyFinal
-          << std::setprecision(4) << " | " << (l.leaf.isMinimum ? "yes" : "no") << " | " << (l.inside ? "inside" : "outside")
-          << " |\n";
-    if (html) r << "</pre>\n";
-    r << "\n";
-    r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of "
-                                       "every annealed leaf");
-    r << figure("annealing_paths", "E against T_aux along every annealing path, with the shear distribution "
-                                   "beside it on the same E axis (the paper's annealing figure)");
-    r << figure("error_vs_time", "Relative standard errors of T_eff (shear_md's prefixes) and of X_E (the bootstrap "
-                                 "on prefixes of the shear run) against simulated run time");
+        leaves.add({l.leaf.name, show(l.leaf.tStar), show(l.leaf.energyFinal, 6), l.leaf.isMinimum ? "yes" : "no", l.inside ? "inside" : "outside"});
+    r << leaves.text(html);
+    r << heading("Figures");
+    r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of every annealed leaf");
+    r << figure("annealing_paths", "E as sampled against T_aux along every annealing path, with the shear distribution of the compared "
+                                   "energy beside it on the same E axis (the paper's annealing figure)");
+    r << figure("error_vs_time", "Relative standard errors of T_eff (shear_md's prefixes) and of X_E (the bootstrap on prefixes of "
+                                 "the shear run) against simulated run time");
     r << figure("energy_curve", "E_final(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
-    r << (html ? "<p>" : "") << "Inputs:\n\n";
-    for (const ShearInput& s : c.shear) r << "- shear " << s.path << " (" << s.codeVersion << ")\n";
-    for (const AnnealInput& a : c.anneal) r << "- anneal " << a.path << " (" << a.codeVersion << ")\n";
-    if (html) r << "</p>\n";
+    r << heading("Inputs");
+    std::ostringstream in;
+    for (const ShearInput& s : c.shear) in << (html ? "<li>" : "- ") << "shear " << s.path << " (" << s.codeVersion << ")" << (html ? "</li>" : "") << "\n";
+    for (const AnnealInput& a : c.anneal) in << (html ? "<li>" : "- ") << "anneal " << a.path << " (" << a.codeVersion << ")" << (html ? "</li>" : "") << "\n";
+    r << (html ? "<ul>\n" + in.str() + "</ul>\n" : in.str());
     return r.str();
 }
 
@@ -308,13 +535,15 @@ void writeFigures(const Comparison& c, const std::string& dir)
 
 } // namespace
 
-void writeReport(const Comparison& comparison, const std::string& dir, const std::string& codeVersion)
+void writeReport(const Comparison& comparison, const std::string& dir, const std::string& codeVersion, const ReportContext& context)
 {
-    writeSummary(comparison, dir, codeVersion);
-    openOut(dir + "/report.md") << reportText(comparison, false);
-    openOut(dir + "/index.html") << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>grantherm compare</title>"
+    writeSummary(comparison, dir, codeVersion, context);
+    openOut(dir + "/report.md") << reportText(comparison, context, false);
+    openOut(dir + "/index.html") << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>grantherm compare</title>\n"
+                                    "<style>body{font-family:sans-serif;max-width:60em;margin:auto}table{border-collapse:collapse;margin:1em 0}"
+                                    "td,th{border:1px solid #aaa;padding:0.2em 0.6em;text-align:left}th{background:#eee}</style>"
                                     "</head><body>\n"
-                                 << reportText(comparison, true) << "</body></html>\n";
+                                 << reportText(comparison, context, true) << "</body></html>\n";
     writeFigures(comparison, dir);
 }
 

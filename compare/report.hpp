@@ -8,10 +8,22 @@
 
 namespace compare {
 
+/// What the report says beyond one comparison: the control on the other energy, the convergence
+/// in annealing length and the errors extrapolated to a longer study.
+struct ReportContext {
+    const Comparison* control = nullptr; ///< the same test on the other EnergyKind (null: not available)
+    std::string controlDirectory;        ///< its full report, relative to `dir`
+    std::string controlNote;             ///< why there is no control, when there is none
+    const Comparison* shorter = nullptr; ///< the same ladder annealed for a shorter time (null: none given)
+    double targetStrain = 0.0;           ///< extrapolate the errors to a shear run of this strain (0: no extrapolation)
+    Index targetSeeds = 0;               ///< ... and to this many seeds per T* (0: as now)
+};
+
 /// Writes into the existing directory `dir`: summary.json, report.md, index.html, the figure data
 /// (*.dat), the gnuplot script figures.gp and, by running `gnuplot figures.gp` there, the figures
 /// energy_distribution.{png,svg} and energy_curve.{png,svg}.
 /// @throws core::InputError if a file cannot be written or gnuplot fails
-void writeReport(const Comparison& comparison, const std::string& dir, const std::string& codeVersion);
+void writeReport(const Comparison& comparison, const std::string& dir, const std::string& codeVersion,
+                 const ReportContext& context = {});
 
 } // namespace compare

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-/// anneal_ladder: E_final(T*) from the leaves of edwards_anneal outputs, grouped by T*, with the
-/// standard error from the independent paths (seeds) of each group.
+/// anneal_ladder: E_final(T*) and E_inherent(T*) from the leaves of edwards_anneal outputs, grouped
+/// by T*, with the standard errors from the independent paths (seeds) of each group.
 #include "core/io/h5_file.hpp"
 
 #include <cmath>
@@ -15,11 +15,13 @@ int main(int argc, char** argv)
 {
     if (argc < 2) {
         std::cerr << "usage: anneal_ladder FILE.h5 [FILE.h5 ...]\n"
-                     "  per T*: leaves, mean E_final/(N unit) +- standard error over the leaves, minima, max E_J/E\n";
+                     "  per T*: leaves, mean E_final/(N unit) and E_inherent/(N unit), each +- the standard error over\n"
+                     "  the leaves, minima, max E_J/E\n";
         return 2;
     }
     struct Group {
         std::vector<double> energy;
+        std::vector<double> inherent;
         int minima = 0;
         double worstJammed = 0.0;
     };
@@ -37,6 +39,7 @@ int main(int argc, char** argv)
                 const double key = std::stod([&] { std::ostringstream s; s << std::setprecision(6) << t; return s.str(); }());
                 Group& g = groups[key];
                 g.energy.push_back(value("E_final") / (n * unit));
+                g.inherent.push_back(value("E_inherent") / (n * unit));
                 g.minima += value("is_minimum") > 0.5 ? 1 : 0;
                 g.worstJammed = std::max(g.worstJammed, value("E_jammed_final") / value("E_final"));
             }
@@ -45,15 +48,21 @@ int main(int argc, char** argv)
         std::cerr << "anneal_ladder: error: " << e.what() << "\n";
         return 2;
     }
-    std::cout << "# T*/unit  leaves  E_final/(N unit)  std_err  minima  max(E_J/E)\n";
-    for (const auto& [t, g] : groups) {
+    // Mean and standard error over the leaves of one T*.
+    const auto meanAndError = [](const std::vector<double>& v) {
+        const double k = static_cast<double>(v.size());
         double m = 0.0, q = 0.0;
-        const double k = static_cast<double>(g.energy.size());
-        for (double e : g.energy) m += e / k;
-        for (double e : g.energy) q += (e - m) * (e - m);
-        const double se = g.energy.size() > 1 ? std::sqrt(q / (k - 1.0) / k) : NAN;
+        for (double e : v) m += e / k;
+        for (double e : v) q += (e - m) * (e - m);
+        return std::pair{m, v.size() > 1 ? std::sqrt(q / (k - 1.0) / k) : NAN};
+    };
+    std::cout << "# T*/unit  leaves  E_final/(N unit)  std_err  E_inherent/(N unit)  std_err  minima  max(E_J/E)\n";
+    for (const auto& [t, g] : groups) {
+        const auto [m, se] = meanAndError(g.energy);
+        const auto [mi, sei] = meanAndError(g.inherent);
         std::cout << std::setprecision(4) << t << "  " << g.energy.size() << "  " << std::setprecision(8) << m << "  "
-                  << std::setprecision(3) << se << "  " << g.minima << "/" << g.energy.size() << "  " << g.worstJammed << "\n";
+                  << std::setprecision(3) << se << "  " << std::setprecision(8) << mi << "  " << std::setprecision(3) << sei << "  "
+                  << g.minima << "/" << g.energy.size() << "  " << g.worstJammed << "\n";
     }
     return 0;
 }

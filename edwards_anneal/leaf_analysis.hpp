@@ -5,7 +5,7 @@
 
 #include "core/edwards/edwards_sampler.hpp"
 #include "core/integrate/velocity_verlet.hpp"
-#include "core/minimize/fire.hpp"
+#include "core/minimize/inherent_structure.hpp"
 #include "core/observe/thermo.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -29,43 +29,37 @@ struct LeafAnalysis {
     core::Index zeroModes = 0;    ///< |λ| ≤ 1e-10 λ_max (translations, rattlers)
     core::Index negativeModes = 0; ///< λ < −tol λ_max
     bool isMinimum = false;
-    double quenchEnergyChange = 0.0; ///< (E − E_FIRE)/E after a FIRE quench of E from the state
+    // The inherent structure: the minimum of E below the end state (core/minimize/inherent_structure.hpp).
+    double inherentEnergy = 0.0;     ///< E_inherent [J]
+    double quenchEnergyChange = 0.0; ///< (E − E_inherent)/E: ~0 when the path ends on a minimum
     core::Index quenchSteps = 0;
-    bool quenchConverged = false;
+    bool quenchConverged = false;    ///< FIRE reached max|F| < 1e-9 ⟨F_n⟩
+    core::Index inherentNegativeModes = 0; ///< Hessian eigenvalues below −tol λ_max at the inherent structure (0 expected)
 };
 
-/// A FIRE quench of E alone (no E_J) from the sampler's state, to max|F| < 1e-9 ⟨F_n⟩: a minimum
-/// leaves E unchanged, from a saddle or a maximum FIRE descends and E drops.
-inline void quenchCheck(const core::edwards::EdwardsSampler& sampler, double meanContactForce, LeafAnalysis& out,
+/// Hessian eigenvalues of E for the contacts of `l`, ascending.
+inline Eigen::VectorXd hessianEigenvalues(const core::edwards::Landscape& l, core::Index n)
+{
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(core::edwards::hessianOfEnergy(l, n), Eigen::EigenvaluesOnly).eigenvalues();
+}
+
+/// The inherent structure of the end state and its check: a FIRE quench of E alone (no E_J), then
+/// the Hessian at the minimum it reaches (no eigenvalue below −tolerance·λ_max).
+inline void quenchCheck(const core::edwards::EdwardsSampler& sampler, double tolerance, LeafAnalysis& out,
                         const core::contact::Hertz& hertz, double skin)
 {
     core::ParticleSystem p = sampler.particles();
-    core::Box box = sampler.box();
-    core::neighbor::NeighborList list(skin);
-    list.build(p, box);
-    core::edwards::Landscape l;
-    const auto evaluate = [&](Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) {
-        p.position = x;
-        core::integrate::wrapAll(p, box);
-        x = p.position;
-        if (list.needsRebuild(p, box)) list.build(p, box);
-        core::edwards::evaluateLandscape(hertz, p, box, list, 1.0, l);
-        f = l.force;
-        return l.energy;
-    };
-    Eigen::Matrix3Xd x = p.position;
-    Eigen::Matrix3Xd f;
-    evaluate(x, f);
-    const double omega = core::edwards::maxAngularFrequency(l, p, 1.0, 0.0);
-    core::minimize::FireParams params;
-    params.timeStep = 0.1 / omega;
-    params.maxTimeStep = 1.0 / omega;
-    params.forceTolerance = 1e-9 * meanContactForce;
-    params.maxSteps = 20000;
-    const core::minimize::FireResult r = core::minimize::fireMinimize(x, p.inverseMass, params, evaluate);
+    const core::minimize::InherentStructure r = core::minimize::quenchToMinimum(hertz, p, sampler.box(), skin);
+    out.inherentEnergy = r.energy;
     out.quenchEnergyChange = (out.energy - r.energy) / out.energy;
     out.quenchSteps = r.steps;
     out.quenchConverged = r.converged;
+    core::neighbor::NeighborList list(skin);
+    list.build(p, sampler.box());
+    core::edwards::Landscape l;
+    core::edwards::evaluateLandscape(hertz, p, sampler.box(), list, 1.0, l);
+    const Eigen::VectorXd lambda = hessianEigenvalues(l, p.size());
+    out.inherentNegativeModes = (lambda.array() < -tolerance * lambda.maxCoeff()).count();
 }
 
 /// Analyses the sampler's current state. The Hessian test is dense (3N×3N, Eigen's
@@ -93,8 +87,7 @@ inline LeafAnalysis analyseLeaf(const core::edwards::EdwardsSampler& sampler, do
     const auto z = core::observe::coordination(pairs, n, 4);
     out.coordination = z.meanContacts;
     out.rattlers = z.rattlers;
-    const Eigen::VectorXd lambda =
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(core::edwards::hessianOfEnergy(l, n), Eigen::EigenvaluesOnly).eigenvalues();
+    const Eigen::VectorXd lambda = hessianEigenvalues(l, n);
     out.minEigenvalue = lambda.minCoeff();
     out.maxEigenvalue = lambda.maxCoeff();
     const double zero = 1e-10 * out.maxEigenvalue;
@@ -105,7 +98,7 @@ inline LeafAnalysis analyseLeaf(const core::edwards::EdwardsSampler& sampler, do
         if (v < -tolerance * out.maxEigenvalue) ++out.negativeModes;
     }
     out.isMinimum = out.negativeModes == 0;
-    quenchCheck(sampler, out.meanContactForce, out, hertz, skin);
+    quenchCheck(sampler, tolerance, out, hertz, skin);
     return out;
 }
 

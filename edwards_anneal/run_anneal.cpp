@@ -431,7 +431,10 @@ private:
         put("max_eigenvalue", leaf.maxEigenvalue, "N m-1", "largest Hessian eigenvalue of E");
         put("negative_modes", static_cast<double>(leaf.negativeModes), "1", "eigenvalues below -tol lambda_max");
         put("zero_modes", static_cast<double>(leaf.zeroModes), "1", "eigenvalues within 1e-10 lambda_max of 0");
-        put("quench_energy_change", leaf.quenchEnergyChange, "1", "(E - E after a FIRE quench of E)/E: ~0 at a minimum");
+        put("E_inherent", leaf.inherentEnergy, "J", "E of the inherent structure: the minimum a FIRE quench of E reaches from the end state");
+        put("inherent_negative_modes", static_cast<double>(leaf.inherentNegativeModes), "1",
+            "Hessian eigenvalues below -tol lambda_max at the inherent structure (0: a minimum)");
+        put("quench_energy_change", leaf.quenchEnergyChange, "1", "(E_final - E_inherent)/E_final: ~0 when the path ends on a minimum");
         put("quench_steps", static_cast<double>(leaf.quenchSteps), "1", "FIRE steps to max|F| < 1e-9 <F_n> (20000: not converged)");
         put("is_minimum_quench", leaf.quenchConverged && leaf.quenchEnergyChange < 1e-6 ? 1.0 : 0.0, "1",
             "1 if a converged FIRE quench of E lowers E by less than 1e-6 relative (distinct jammed states differ by ~1e-4)");

@@ -16,6 +16,7 @@
 #include "core/io/h5_state_archive.hpp"
 #include "core/io/h5md_writer.hpp"
 #include "core/io/lammps_data.hpp"
+#include "core/minimize/inherent_structure.hpp"
 #include "core/run/resume_check.hpp"
 #include "core/observe/block_average.hpp"
 #include "core/observe/einstein.hpp"
@@ -292,6 +293,13 @@ private:
         // On resume, the accumulators are rebuilt from the samples already in the file.
         for (int k = 0; k < ShearObservables::kCount; ++k)
             for (const double v : series[static_cast<std::size_t>(k)]->values()) blocks[static_cast<std::size_t>(k)].add(v);
+        io::Series* inherent = nullptr;
+        if (config_.inherentEvery > 0) {
+            inherent = &writer_->observable("inherent_energy", {}, "J",
+                                            "E of the inherent structure: FIRE quench of the Hertz energy of a copy of the state at fixed strain");
+            inherentBlocks_.emplace(std::max<Index>(1, blockSamples / config_.inherentEvery));
+            for (const double v : inherent->values()) inherentBlocks_->add(v);
+        }
         const double snapshotEvery = config_.snapshotStrain > 0.0 ? config_.snapshotStrain : config_.strain;
         double nextSnapshot = sim.box().strain() + snapshotEvery;
         if (counters) nextSnapshot = counters->at("next_snapshot_strain");
@@ -329,6 +337,7 @@ private:
             }
             const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> tensor = p.contact;
             stress.append(sim.stepCount(), sim.time(), tensor.data());
+            if (inherent && (s / every) % config_.inherentEvery == 0) recordInherentStructure(sim, *inherent);
             if ((s / every) % blockSamples == 0) writer_->flush();
 
             const auto now = std::chrono::steady_clock::now();
@@ -557,6 +566,18 @@ private:
                             "d log(error)/d log(time) of sigma_xy, D_z, chi_z, T_eff");
     }
 
+    /// Quenches a copy of the state at fixed strain to the minimum of E below it (frictionless scenes
+    /// only, checked by the configuration); the run itself is untouched.
+    void recordInherentStructure(const core::Simulation<Law>& sim, core::io::Series& series)
+    {
+        core::ParticleSystem copy = sim.particles();
+        const core::contact::Hertz elastic{{config_.material.effectiveModulus(), 0.0}};
+        const core::minimize::InherentStructure is = core::minimize::quenchToMinimum(elastic, copy, sim.box(), config_.skin);
+        if (!is.converged) ++unconvergedQuenches_;
+        series.append(sim.stepCount(), sim.time(), &is.energy);
+        inherentBlocks_->add(is.energy);
+    }
+
     void summarise(core::Simulation<Law>& sim, const std::vector<core::observe::BlockAverage>& blocks, double rate,
                    core::Index stepsRun, double wall)
     {
@@ -586,6 +607,13 @@ private:
         writeResult(*file_, "pressure", pressure.mean, pressure.standardError, "Pa", "contact pressure");
         writeResult(*file_, "sigma_xy", estimate(1).mean, estimate(1).standardError, "Pa", "contact shear stress");
         writeResult(*file_, "energy", estimate(2).mean, estimate(2).standardError, "J", "elastic energy");
+        if (inherentBlocks_) {
+            const auto e = inherentBlocks_->estimate();
+            std::cout << "  " << std::left << std::setw(26) << "inherent_energy" << std::right << std::setprecision(5) << e.mean
+                      << " +- " << std::setprecision(2) << e.standardError << " J"
+                      << (unconvergedQuenches_ ? "  [" + std::to_string(unconvergedQuenches_) + " quenches not converged]" : std::string()) << "\n";
+            writeResult(*file_, "inherent_energy", e.mean, e.standardError, "J", "E of the inherent structures (minimum below each quenched state)");
+        }
         writeResult(*file_, "coordination", estimate(3).mean, estimate(3).standardError, "1", "Z, rattlers excluded");
         writeResult(*file_, "all/T_K", estimate(4).mean, estimate(4).standardError, "J", "kinetic temperature");
         writeResult(*file_, "large/T_K", estimate(5).mean, estimate(5).standardError, "J", "kinetic temperature");
@@ -598,6 +626,8 @@ private:
 
     const ShearMdConfig& config_;
     Law law_;
+    std::optional<core::observe::BlockAverage> inherentBlocks_; ///< E of the inherent structures, when measured
+    core::Index unconvergedQuenches_ = 0;
     double tau_;
     ProgressLine progress_;
     std::optional<core::io::H5File> file_;

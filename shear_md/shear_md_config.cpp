@@ -64,6 +64,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"measure.isf-scan-forces", "N", "empty, or >= 2 comma-separated forces > 0"},
         {"measure.scan-realisations", "", ">= 2"},
         {"measure.scan-lag", "s", ">= 0 (0: measure.max-lag)"},
+        {"measure.inherent-every", "", ">= 0 observations between quenches (0: none); frictionless scenes only"},
         {"neighbor.skin", "m", "> 0"},
         {"output.samples", "", ">= 10"},
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
@@ -131,6 +132,7 @@ po::options_description describe(ShearMdConfig& c)
     key("measure.isf-scan-forces", &c.isfScanForces, "amplitudes of the ISF linear-response scan; the largest linear one is used unless measure.isf-force is given");
     key("measure.scan-realisations", &c.scanRealisations, "switch-on origins per force of a scan");
     key("measure.scan-lag", &c.scanLag, "duration of each scan realisation; the response R(t)/f is compared at its end");
+    key("measure.inherent-every", &c.inherentEvery, "observations between FIRE quenches of a copy of the state to its inherent structure (E at the minimum below)");
     key("neighbor.skin", &c.skin, "Verlet-list skin");
     key("output.samples", &c.samples, "observations during the shear");
     key("output.snapshot-strain", &c.snapshotStrain, "strain between particle snapshots");
@@ -198,6 +200,10 @@ void validate(const ShearMdConfig& c)
     require(c.isfRealisations >= 2, "measure.isf-realisations", c.isfRealisations);
     require(c.scanRealisations >= 2, "measure.scan-realisations", c.scanRealisations);
     require(c.scanLag >= 0.0 && std::isfinite(c.scanLag), "measure.scan-lag", c.scanLag);
+    require(c.inherentEvery >= 0, "measure.inherent-every", c.inherentEvery);
+    if (c.inherentEvery > 0 && c.material.friction > 0.0)
+        throw core::InputError("measure.inherent-every needs a frictionless scene (contact.friction = 0): with friction the minimum of E "
+                               "is not the mechanically stable state");
     if (!c.scanForces.empty()) forceList("measure.scan-forces", c.scanForces);
     if (!c.isfScanForces.empty()) forceList("measure.isf-scan-forces", c.isfScanForces);
     if (c.measuresIsf() && c.probeForce > 0.0)

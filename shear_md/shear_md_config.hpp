@@ -55,6 +55,7 @@ struct ShearMdConfig {
     std::string isfScanForces;    ///< measure.isf-scan-forces: "f1,f2,..." [N], ISF amplitude scan (empty = none)
     double scanLag = 0.0;         ///< measure.scan-lag [s]: duration of each scan realisation (0 = measure.max-lag)
     int scanRealisations = 10;    ///< measure.scan-realisations: switch-on origins per force of a scan
+    int inherentEvery = 0;        ///< measure.inherent-every: observations between quenches to the inherent structure (0 = none)
     int samples = 200;            ///< output.samples: observations during the shear
     double snapshotStrain = 0.0;  ///< output.snapshot-strain: strain between snapshots (0 = first and last only)
     std::string xyz;              ///< output.xyz: extended-XYZ file of the final state (optional)
