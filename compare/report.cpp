@@ -71,7 +71,7 @@ Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
 {
     Extrapolation e;
     const ShearInput& first = c.shear.front();
-    if (ctx.targetStrain <= 0.0 || !(first.shearRate > 0.0) || !std::isfinite(c.compactivity.value)) return e;
+    if (ctx.targetStrain <= 0.0 || !(first.shearRate > 0.0)) return e;
     e.available = true;
     e.runTime = !first.prefixTime.empty() ? first.prefixTime.back() : first.time.back() - first.time.front();
     e.targetTime = ctx.targetStrain / first.shearRate;
@@ -81,6 +81,13 @@ Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
     const double timeScale = std::sqrt(e.runTime / e.targetTime);
     const double seedScale = std::sqrt(static_cast<double>(e.seeds) / static_cast<double>(e.targetSeeds));
     e.effectiveTemperatureError = c.effectiveTemperatureError * timeScale;
+    if (first.prefixTime.size() >= 2 && first.prefixEffectiveTemperatureError.size() == first.prefixTime.size()) {
+        const std::size_t a = first.prefixTime.size() / 2, b = first.prefixTime.size() - 1; // the later half: past the transient
+        e.logSlope = std::log(first.prefixEffectiveTemperatureError[b] / first.prefixEffectiveTemperatureError[a]) /
+                     std::log(first.prefixTime[b] / first.prefixTime[a]);
+    }
+    e.ladderPart = e.shearPart = e.compactivityError = e.ratioError = std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(c.compactivity.value)) return e; // no X_E: only T_eff's error extrapolates
     const std::vector<double> held(c.shearBlockMeans.size(), c.distribution.mean);
     const Compactivity seedsOnly = compactivity(c.ladder, held, c.settings.replicas, c.settings.seed);
     const double total = c.compactivity.standardError;
@@ -89,11 +96,6 @@ Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
     e.compactivityError = std::hypot(e.ladderPart * seedScale, e.shearPart * timeScale);
     e.ratioError = compactivityOverEffectiveTemperature(c.compactivity.value, e.compactivityError, c.effectiveTemperature,
                                                         e.effectiveTemperatureError).standardError;
-    if (first.prefixTime.size() >= 2 && first.prefixEffectiveTemperatureError.size() == first.prefixTime.size()) {
-        const std::size_t a = first.prefixTime.size() / 2, b = first.prefixTime.size() - 1; // the later half: past the transient
-        e.logSlope = std::log(first.prefixEffectiveTemperatureError[b] / first.prefixEffectiveTemperatureError[a]) /
-                     std::log(first.prefixTime[b] / first.prefixTime[a]);
-    }
     return e;
 }
 

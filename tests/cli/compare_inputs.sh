@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# compare on a tiny real study (shear_md with the Einstein probe, a 2x2 T* ladder of
-# edwards_anneal from the same packing): the report exists, its summary numbers are finite and
-# its figures are non-empty; and every bad input (wrong kind of file, missing result, disjoint
+# compare on a tiny real study (shear_md with the Einstein probe and inherent structures, a 2x2 T*
+# ladder of edwards_anneal from the same packing): the report and its inherent-structure control
+# exist, their summary numbers are finite and their figures are non-empty; and every bad input (wrong kind of file, missing result, disjoint
 # systems, bad options) gives exit code 2, a message naming the problem, and no output at all.
 #   compare_inputs.sh <shear_md> <edwards_anneal> <compare> <work-dir>
 set -u
@@ -18,9 +18,11 @@ failed=0
 system=(--particles.count 64 --packing.phi 0.68 --contact.friction 0)
 "$shear" "${system[@]}" --run.stages prepare --out prep.h5 > prep.log || fail "prepare failed"
 "$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.004 --output.samples 40 \
-    --measure.probe-force 1e-3 --out shear.h5 > shear.log || fail "shear run failed"
+    --measure.probe-force 1e-3 --measure.inherent-every 2 --out shear.h5 > shear.log || fail "shear run failed"
 "$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.002 --output.samples 20 \
     --out noteff.h5 > noteff.log || fail "shear run without T_eff failed"
+"$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.002 --output.samples 20 \
+    --measure.probe-force 1e-3 --out noinherent.h5 > noinherent.log || fail "shear run without inherent structures failed"
 # Two T* (in units of E/N) with two seeds each.
 printf '[schedule]\nsample-every = 100\n' > ladder.ini
 for t in 1e-3 1e-1; do
@@ -56,6 +58,27 @@ grep -q 'report:' compare.log || fail "compare does not say where the report is"
 head -c 8 report/energy_curve.png | grep -q PNG || fail "energy_curve.png is not a PNG"
 grep -q '<svg' report/energy_curve.svg || fail "energy_curve.svg is not SVG"
 
+# The control on inherent structures: a full report of its own, referenced from the main one, and
+# its shear energies are minima: never above the energies as sampled (a quench only descends).
+for f in summary.json report.md index.html energy_curve.png energy_curve.svg; do
+    [ -s "report/inherent/$f" ] || fail "report/inherent/$f missing or empty"
+done
+grep -q '"control": {"energy": "inherent_energy"' report/summary.json || fail "the summary has no inherent control"
+grep -q '"energy": "inherent_energy"' report/inherent/summary.json || fail "the control's summary is not on inherent energies"
+elastic=$(grep -o '"shear_energy": {"mean": [-0-9.e+]*' report/summary.json | grep -o '[-0-9.e+]*$')
+inherent=$(grep -o '"shear_energy": {"mean": [-0-9.e+]*' report/inherent/summary.json | grep -o '[-0-9.e+]*$')
+awk -v a="$inherent" -v b="$elastic" 'BEGIN { exit !(a > 0 && a <= b) }' \
+    || fail "<E_inherent>_shear = $inherent is not in (0, <E>_shear = $elastic]"
+"$compare" --shear shear.h5 --anneal anneal.h5 --anneal-shorter anneal.h5 --target-strain 1 --target-seeds 8 \
+    --out report3 --blocks 4 --bootstrap 200 > compare3.log 2> compare3.err || fail "compare with the checks failed: $(cat compare3.err)"
+grep -q 'Convergence in annealing length' report3/report.md || fail "no convergence section"
+grep -q '"extrapolated": {"shear_strain": 1,' report3/summary.json || fail "no extrapolation in the summary"
+# Without inherent structures in the shear run the control is skipped, and the report says why.
+"$compare" --shear noinherent.h5 --anneal anneal.h5 --out report4 --blocks 4 --bootstrap 50 > /dev/null 2>&1 \
+    || fail "compare without inherent structures failed"
+[ -e report4/inherent ] && fail "a control report without inherent structures"
+grep -q 'Not computed: .*measure.inherent-every' report4/report.md || fail "the report does not say why there is no control"
+
 check() {  # check <name> <expected words in message> <args...>
     local name=$1 word=$2
     shift 2
@@ -87,6 +110,9 @@ check unknown-option   "--speed"        --shear shear.h5 --anneal anneal.h5 --ou
 check bad-number       "--blocks"       --shear shear.h5 --anneal anneal.h5 --out out --blocks x
 check too-many-blocks  "blocks"         --shear shear.h5 --anneal anneal.h5 --out out --blocks 1000
 check out-parent       "does not exist" --shear shear.h5 --anneal anneal.h5 --out nodir/out
+check bad-energy       "inherent and elastic" --shear shear.h5 --anneal anneal.h5 --out out --energy potential
+check no-inherent      "measure.inherent-every" --shear noinherent.h5 --anneal anneal.h5 --out out --energy inherent
+check bad-target       "--target-strain" --shear shear.h5 --anneal anneal.h5 --out out --target-strain -1
 
 echo "compare_inputs: $passed bad inputs rejected, $failed failed"
 [ $failed -eq 0 ]
