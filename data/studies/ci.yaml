@@ -48,4 +48,4 @@ compare:
   bootstrap: 200
 
 report:                      # the run of the parametric MSD-AD figure
-  parametric: {friction: frictionless, phi: "0.6623", rate: "1e-2", force: "0.03"}
+  parametric: {friction: frictional, phi: "0.6623", rate: "1e-2", force: "0.03"}

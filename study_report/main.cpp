@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+/// study_report: the paper's figures and the table of fitted numbers from the workflow's result
+/// files (listed by the manifest the report rule writes), into one directory with index.html.
+///   study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR
+#include "figures.hpp"
+#include "manifest.hpp"
+#include "study_data.hpp"
+#include "study_page.hpp"
+
+#include "core/types.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+int main(int argc, char** argv)
+{
+    std::string studyName, manifestPath, parametricPath, outDir;
+    const char* usage = "usage: study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR\n";
+    try {
+        for (int a = 1; a < argc; ++a) {
+            const std::string arg = argv[a];
+            if (arg == "--help" || arg == "-h") {
+                std::cout << usage;
+                return 0;
+            }
+            if (a + 1 >= argc) throw core::InputError("option '" + arg + "' needs a value (" + usage + ")");
+            const std::string value = argv[++a];
+            if (arg == "--study") studyName = value;
+            else if (arg == "--manifest") manifestPath = value;
+            else if (arg == "--parametric") parametricPath = value;
+            else if (arg == "--out") outDir = value;
+            else throw core::InputError("unknown option '" + arg + "'");
+        }
+        if (studyName.empty() || manifestPath.empty() || parametricPath.empty() || outDir.empty())
+            throw core::InputError(std::string("--study, --manifest, --parametric and --out are all needed; ") + usage);
+        while (outDir.size() > 1 && outDir.back() == '/') outDir.pop_back();
+        const std::filesystem::path parent = std::filesystem::absolute(outDir).parent_path();
+        if (!std::filesystem::is_directory(parent)) throw core::InputError("the parent of --out, '" + parent.string() + "', does not exist");
+
+        const auto manifest = study::readManifest(manifestPath);
+        const study::StudyData data = study::gatherStudy(manifest, parametricPath);
+        // Written to DIR.tmp and renamed when complete, so a half-written report never looks done.
+        const std::string tmp = outDir + ".tmp";
+        std::filesystem::remove_all(tmp);
+        std::filesystem::create_directories(tmp);
+        const auto figures = study::drawFigures(data, tmp);
+        study::writeStudyPage(data, figures, studyName, tmp, outDir);
+        std::filesystem::remove_all(outDir);
+        std::filesystem::rename(tmp, outDir);
+        std::cout << "study_report: " << figures.size() << " figures, " << data.table.size() << " fitted numbers\n"
+                  << "report: " << outDir << "/index.html (table.tsv)\n";
+        return 0;
+    } catch (const core::InputError& e) {
+        std::cerr << "study_report: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "study_report: error: " << e.what() << "\n";
+        return 2;
+    }
+}

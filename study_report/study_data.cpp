@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: MIT
+/// Gathering the study's numbers from its result files into figures' data and the table.
+#include "study_data.hpp"
+
+#include "core/types.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <tuple>
+
+namespace study {
+
+namespace {
+
+/// Inverse-variance mean of independent estimates; entries without a finite positive error are
+/// left out (a run too short for block errors), NaN when none is left.
+Measured weightedMean(const std::vector<Measured>& estimates)
+{
+    double weights = 0.0, sum = 0.0;
+    for (const Measured& m : estimates)
+        if (std::isfinite(m.value) && std::isfinite(m.error) && m.error > 0.0) {
+            weights += 1.0 / (m.error * m.error);
+            sum += m.value / (m.error * m.error);
+        }
+    Measured mean;
+    mean.value = weights > 0.0 ? sum / weights : NAN;
+    mean.error = weights > 0.0 ? 1.0 / std::sqrt(weights) : NAN;
+    mean.unit = estimates.empty() ? "" : estimates.front().unit;
+    mean.source = "inverse-variance mean of " + std::to_string(estimates.size()) + " runs";
+    return mean;
+}
+
+/// A number of compare's summary.json (null -> NaN). The file is compare's own flat layout.
+double jsonNumber(const std::string& json, const std::string& key, const std::string& file)
+{
+    const std::regex pattern("\"" + key + "\": (null|[-+0-9.eE]+)");
+    std::smatch match;
+    if (!std::regex_search(json, match, pattern)) throw core::InputError("'" + file + "' has no number \"" + key + "\"");
+    return match[1] == "null" ? NAN : std::stod(match[1]);
+}
+
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw core::InputError("cannot read '" + path + "'");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void addRow(StudyData& s, const std::string& quantity, const std::string& friction, const std::string& phi,
+            const std::string& rate, const std::string& species, const Measured& m)
+{
+    s.table.push_back({quantity, friction, phi, rate, species, m});
+}
+
+} // namespace
+
+StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath)
+{
+    StudyData s;
+    // Grid: the unperturbed run (F0) gives D_z, sigma_xy, T_K; each probe force its own chi_z, T_eff.
+    using Key = std::tuple<std::string, std::string, std::string>;
+    std::map<Key, GridPoint> grid;
+    std::map<Key, std::vector<Measured>> mobilities, temperatures;
+    std::vector<Key> order;
+    for (const ManifestEntry& e : manifest) {
+        if (e.kind != "shear") continue;
+        const Key key{e.friction, e.phi, e.rate};
+        const ResultFile f(e.path);
+        if (!grid.count(key)) order.push_back(key);
+        GridPoint& p = grid[key];
+        p.friction = e.friction, p.phi = e.phi, p.rate = e.rate;
+        if (std::stod(e.force) == 0.0) {
+            p.shearRate = f.scalar("/results/shear_rate");
+            p.diffusion = f.scalar("/results/all/D_z");
+            p.stress = f.scalar("/results/sigma_xy");
+            p.kineticLarge = f.scalar("/results/large/T_K");
+            p.kineticSmall = f.scalar("/results/small/T_K");
+            p.kineticAll = f.scalar("/results/all/T_K");
+            addRow(s, "D_z", e.friction, e.phi, e.rate, "all", p.diffusion);
+            addRow(s, "sigma_xy", e.friction, e.phi, e.rate, "all", p.stress);
+            addRow(s, "T_K", e.friction, e.phi, e.rate, "large", p.kineticLarge);
+            addRow(s, "T_K", e.friction, e.phi, e.rate, "small", p.kineticSmall);
+        } else {
+            const Measured chi = f.scalar("/results/all/chi_z"), teff = f.scalar("/results/all/T_eff");
+            mobilities[key].push_back(chi);
+            temperatures[key].push_back(teff);
+            addRow(s, "chi_z (f = " + e.force + " P d_L^2)", e.friction, e.phi, e.rate, "all", chi);
+            addRow(s, "T_eff (f = " + e.force + " P d_L^2)", e.friction, e.phi, e.rate, "all", teff);
+        }
+    }
+    for (const Key& key : order) {
+        GridPoint& p = grid[key];
+        if (p.shearRate.source.empty())
+            throw core::InputError("no unperturbed run (F0) for " + p.friction + " phi = " + p.phi + " r = " + p.rate);
+        p.mobility = weightedMean(mobilities[key]);
+        p.effective = weightedMean(temperatures[key]);
+        addRow(s, "chi_z (mean over forces)", p.friction, p.phi, p.rate, "all", p.mobility);
+        addRow(s, "T_eff (mean over forces)", p.friction, p.phi, p.rate, "all", p.effective);
+        s.grid.push_back(p);
+    }
+
+    for (const ManifestEntry& e : manifest) {
+        if (e.kind == "flow") {
+            const ResultFile f(e.path);
+            FlowFit fit{e.friction, e.phi, f.scalar("/fits/herschel_bulkley/sigma_0"), f.scalar("/fits/herschel_bulkley/A"),
+                        f.scalar("/fits/herschel_bulkley/n"), f.scalar("/fits/eta_over_sqrt_TK/exponent"),
+                        f.scalar("/fits/T_K/exponent")};
+            addRow(s, "Herschel-Bulkley sigma_0", e.friction, e.phi, "all", "all", fit.yieldStress);
+            addRow(s, "Herschel-Bulkley A", e.friction, e.phi, "all", "all", fit.consistency);
+            addRow(s, "Herschel-Bulkley n", e.friction, e.phi, "all", "all", fit.exponent);
+            addRow(s, "exponent of eta/T_K^(1/2) (-alpha)", e.friction, e.phi, "all", "all", fit.viscosityExponent);
+            addRow(s, "exponent of T_K", e.friction, e.phi, "all", "all", fit.kineticExponent);
+            s.flows.push_back(fit);
+        } else if (e.kind == "scan") {
+            const ResultFile f(e.path);
+            Scan scan{e.friction, e.phi, e.rate, e.path, f.values("/linear_response/mobility/force"),
+                      f.values("/linear_response/mobility/response"), f.values("/linear_response/mobility/response_err"),
+                      f.values("/linear_response/mobility/accepted"), {}};
+            const std::vector<double> flat = f.values("/linear_response/mobility/response_curves");
+            const std::size_t lags = flat.size() / scan.force.size();
+            for (std::size_t i = 0; i < scan.force.size(); ++i)
+                scan.curves.emplace_back(flat.begin() + static_cast<long>(i * lags), flat.begin() + static_cast<long>((i + 1) * lags));
+            addRow(s, "largest linear force of the scan", e.friction, e.phi, e.rate, "all",
+                   f.scalar("/results/linear_response/mobility_largest_linear_force"));
+            s.scans.push_back(scan);
+        } else if (e.kind == "isf") {
+            const ResultFile f(e.path);
+            IsfRun run{e.friction, e.phi, e.rate, e.path, f.values("/curves/all/fs_k"), f.values("/curves/all/chi_k"),
+                       f.values("/curves/all/chi_k_err"), f.scalar("/results/all/T_eff_isf"),
+                       f.scalar("/results/all/T_eff_switch_on")};
+            addRow(s, "T_eff ISF route", e.friction, e.phi, e.rate, "all", run.isfTemperature);
+            addRow(s, "T_eff Einstein switch-on", e.friction, e.phi, e.rate, "all", run.einsteinTemperature);
+            for (const char* species : {"large", "small"}) {
+                addRow(s, "T_eff ISF route", e.friction, e.phi, e.rate, species,
+                       f.scalar(std::string("/results/") + species + "/T_eff_isf"));
+            }
+            s.isf.push_back(run);
+        } else if (e.kind == "compare") {
+            // the compare directory and, in `force`'s place, nothing: the shear run is the emulsion row
+            Ergodicity erg;
+            erg.rate = e.rate;
+            erg.directory = e.path;
+            const std::string json = readText(e.path + "/summary.json");
+            const std::string file = e.path + "/summary.json";
+            erg.compactivity = {jsonNumber(json, "X_E", file), jsonNumber(json, "X_E_err", file), "J", file + ":X_E"};
+            erg.effective = {jsonNumber(json, "T_eff", file), jsonNumber(json, "T_eff_err", file), "J", file + ":T_eff"};
+            erg.ratio = {jsonNumber(json, "ratio", file), jsonNumber(json, "ratio_err", file), "1", file + ":ratio"};
+            std::smatch verdict;
+            if (std::regex_search(json, verdict, std::regex("\"verdict\": \"([a-z]+)\""))) erg.verdict = verdict[1];
+            const std::regex prefix("\\{\"fraction\": [-+0-9.eE]+, \"time\": ([-+0-9.eE]+), \"X_E_err\": (null|[-+0-9.eE]+)\\}");
+            for (std::sregex_iterator it(json.begin(), json.end(), prefix), end; it != end; ++it) {
+                erg.xeTime.push_back(std::stod((*it)[1]));
+                erg.xeRelativeError.push_back((*it)[2] == "null" ? NAN : std::stod((*it)[2]) / erg.compactivity.value);
+            }
+            addRow(s, "X_E (compactivity)", "frictionless", "0.66 (N = 200)", e.rate, "all", erg.compactivity);
+            addRow(s, "T_eff (ergodicity shear run)", "frictionless", "0.66 (N = 200)", e.rate, "all", erg.effective);
+            addRow(s, "X_E/T_eff", "frictionless", "0.66 (N = 200)", e.rate, "all", erg.ratio);
+            s.ergodicity.push_back(erg);
+        }
+    }
+    // The ergodicity runs' T_eff error against simulated time (shear_md's prefixes).
+    for (const ManifestEntry& e : manifest) {
+        if (e.kind != "emulsion") continue;
+        for (Ergodicity& erg : s.ergodicity) {
+            if (erg.rate != e.rate) continue;
+            erg.shearPath = e.path;
+            const ResultFile f(e.path);
+            erg.teffTime = f.values("/results/error_vs_time/time");
+            const std::vector<double> value = f.values("/results/error_vs_time/T_eff"), error = f.values("/results/error_vs_time/T_eff_err");
+            for (std::size_t i = 0; i < value.size(); ++i) erg.teffRelativeError.push_back(error[i] / value[i]);
+        }
+    }
+
+    const ResultFile f(parametricPath);
+    s.parametric = {parametricPath, f.configuration("measure", "probe-force"), f.values("/curves/large/msd_z"),
+                    f.values("/curves/large/ad_z"), f.values("/curves/small/msd_z"), f.values("/curves/small/ad_z"),
+                    f.scalar("/results/large/T_eff_parametric"), f.scalar("/results/small/T_eff_parametric")};
+    if (!(s.parametric.force > 0.0))
+        throw core::InputError("the parametric MSD-AD run '" + parametricPath + "' has no probe force (report.parametric.force = 0?)");
+    ManifestEntry point{"shear", "", "", "", "", "", parametricPath};
+    for (const ManifestEntry& e : manifest)
+        if (e.path == parametricPath) point = e;
+    for (const auto& [species, estimate] : {std::pair{"large", s.parametric.parametricLarge}, std::pair{"small", s.parametric.parametricSmall}})
+        addRow(s, "T_eff parametric (f = " + point.force + " P d_L^2)", point.friction, point.phi, point.rate, species, estimate);
+    return s;
+}
+
+} // namespace study

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+/// The study's numbers gathered from its result files: the grid of (friction, phi, rate) points
+/// with D_z, chi_z, T_eff, T_K, sigma_xy; the flow-curve fits; the scans; the ISF runs; the
+/// parametric MSD-AD run; the ergodicity comparisons; and the table of every fitted number.
+#pragma once
+
+#include "manifest.hpp"
+#include "result_file.hpp"
+
+#include <string>
+#include <vector>
+
+namespace study {
+
+/// One (friction, phi, rate) point of the grid.
+struct GridPoint {
+    std::string friction, phi, rate; ///< as in the paths; rate is the paper's r
+    Measured shearRate;               ///< gamma-dot of the unperturbed run [1/s]
+    Measured diffusion;               ///< D_z (all) of the unperturbed run [m^2/s]
+    Measured stress;                  ///< <sigma_xy> of the unperturbed run [Pa]
+    Measured kineticLarge, kineticSmall, kineticAll; ///< T_K per species [J]
+    Measured mobility;                ///< chi_z (all), inverse-variance mean over the probe forces [s/kg]
+    Measured effective;               ///< T_eff (all), inverse-variance mean over the probe forces [J]
+};
+
+/// flow_curves' fits of one (friction, phi).
+struct FlowFit {
+    std::string friction, phi;
+    Measured yieldStress, consistency, exponent; ///< Herschel-Bulkley sigma_0 + A rate^n
+    Measured viscosityExponent;                  ///< of eta/T_K^(1/2) against the rate (-alpha)
+    Measured kineticExponent;                    ///< of T_K against the rate
+};
+
+/// A linear-response scan: R(t)/f per force against the lag, and R(t*)/f at the longest lag.
+struct Scan {
+    std::string friction, phi, rate, path;
+    std::vector<double> force, response, responseError, accepted; ///< per force [N], [s/kg]
+    std::vector<std::vector<double>> curves;                      ///< per force, lags 0..t*
+};
+
+/// An ISF run: F_s and chi_k of all particles, with the ISF and the switch-on Einstein T_eff.
+struct IsfRun {
+    std::string friction, phi, rate, path;
+    std::vector<double> selfScattering, chiK, chiKError;
+    Measured isfTemperature, einsteinTemperature; ///< T_eff_isf, T_eff_switch_on (all) [J]
+};
+
+/// The parametric MSD-AD curves of one forced run, per species.
+struct Parametric {
+    std::string path;
+    double force = 0.0; ///< the probe force f [N]
+    std::vector<double> msdLarge, adLarge, msdSmall, adSmall;
+    Measured parametricLarge, parametricSmall; ///< T_eff_parametric per species [J]
+};
+
+/// One ergodicity comparison (compare's summary.json) and its shear run's error against time.
+struct Ergodicity {
+    std::string rate, directory, shearPath, verdict;
+    Measured compactivity, effective, ratio; ///< X_E, T_eff [J], X_E/T_eff
+    std::vector<double> teffTime, teffRelativeError, xeTime, xeRelativeError;
+};
+
+/// One row of the table of fitted numbers.
+struct Fitted {
+    std::string quantity, friction, phi, rate, species;
+    Measured number;
+};
+
+struct StudyData {
+    std::vector<GridPoint> grid;
+    std::vector<FlowFit> flows;
+    std::vector<Scan> scans;
+    std::vector<IsfRun> isf;
+    std::vector<Ergodicity> ergodicity;
+    Parametric parametric;
+    std::vector<Fitted> table;
+};
+
+/// Reads every file of the manifest; the parametric figure uses the forced run `parametricPath`.
+/// @throws core::InputError naming the file and dataset when a result is missing
+StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath);
+
+} // namespace study
