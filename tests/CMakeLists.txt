@@ -81,3 +81,17 @@ add_test(NAME cli.compare_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_inputs.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:edwards_anneal>
                  $<TARGET_FILE:compare> ${CMAKE_CURRENT_BINARY_DIR}/cli_compare)
 set_tests_properties(cli.compare_inputs PROPERTIES LABELS cli TIMEOUT 300)
+
+# workflow: the study as a Snakemake workflow (issue 7) — the CI study end to end with the local
+# profile, the paper study's dry run (job counts, resource requests), and the CI study through the
+# SLURM profile on a single-node SLURM started by scripts/local-slurm (needs root).
+add_test(NAME workflow.ci_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/ci_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_ci)
+add_test(NAME workflow.paper_dry_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/paper_dry_run.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_paper_dry_run)
+add_test(NAME workflow.slurm_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/slurm_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_slurm)
+set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study PROPERTIES LABELS workflow TIMEOUT 600)

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The CI study end to end through Snakemake (workflow/Snakefile, data/studies/ci.yaml, the local
+# profile, -j 2): every figure (PNG and SVG) and the table exist, every fitted number and error
+# is finite and equals the HDF5 dataset (or summary.json entry) it names; a second run does
+# nothing, a deleted run is redone alone; a run killed with -9 resumes from its checkpoint
+# through workflow/scripts/run-point and ends bit-identical to an uninterrupted one.
+#   ci_study.sh <source-dir> <build-dir> <work-dir>      (run from anywhere; cds to the source)
+set -u
+src=$1
+build=$2
+work=$3
+cd "$src" || exit 1
+pass=0
+fail=0
+check() {  # check NAME COMMAND...: one assertion
+    local name=$1
+    shift
+    if "$@"; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
+}
+finish() { echo "$pass passed, $fail failed"; [ "$fail" -eq 0 ]; exit; }
+command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
+rm -rf "$work" && mkdir -p "$work" || exit 1
+smk=(snakemake --profile workflow/profiles/local -j 2 --configfile data/studies/ci.yaml --config "results=$work/results" "build=$build")
+report=$work/results/report
+
+start=$(date +%s)
+"${smk[@]}" > "$work/run.log" 2>&1
+rc=$?
+check "the CI study runs (exit code 0; log $work/run.log)" [ "$rc" -eq 0 ]
+[ "$rc" -eq 0 ] || { tail -n 40 "$work/run.log"; finish; }
+echo "# CI study: $(( $(date +%s) - start )) s"
+
+# Figures: the expected ones are on the page, and each has a non-empty PNG and SVG.
+expected="msd_vs_ad linear_response_1 isf_parametric_1 error_vs_time_1"
+for friction in frictional frictionless; do
+    for q in D_z chi_z T_eff T_K sigma_xy eta; do expected="$expected ${q}_$friction"; done
+done
+missing=""
+for f in $expected; do
+    grep -q "src=\"$f.png\"" "$report/index.html" 2> /dev/null || missing="$missing $f(page)"
+    [ -s "$report/$f.png" ] || missing="$missing $f.png"
+    [ -s "$report/$f.svg" ] || missing="$missing $f.svg"
+done
+check "16 figures on index.html, PNG and SVG (missing:${missing:- none})" [ -z "$missing" ]
+link=$(grep -o 'href="[^"]*compare_[^"]*/index.html"' "$report/index.html" | head -1 | sed 's/href="//; s/"$//')
+check "the page links the ergodicity report ($link)" [ -n "$link" ] && [ -f "$report/$link" ]
+
+# The table: finite numbers, each equal to its source.
+rows=$(($(wc -l < "$report/table.tsv") - 1))
+check "table.tsv holds >= 80 fitted numbers ($rows)" [ "$rows" -ge 80 ]
+nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) { print $1 " " $2 " " $4 " = " $6 " +- " $7 }' "$report/table.tsv")
+check "every value and error in table.tsv is finite${nonfinite:+ (not: $nonfinite)}" [ -z "$nonfinite" ]
+mismatch=""
+checked=0
+while IFS=$'\t' read -r quantity friction phi rate species value error unit source; do
+    file=${source%%:*}
+    object=${source#*:}
+    case "$file" in
+    *.h5) truth=$(h5dump -m %.17g -d "$object" "$file" 2> /dev/null | awk '/\(0\):/ { print $2; exit }') ;;
+    *.json) truth=$(grep -o "\"$object\": [^,}]*" "$file" | head -1 | awk '{ print $2 }') ;;
+    *) continue ;;
+    esac
+    checked=$((checked + 1))
+    awk -v a="$value" -v b="$truth" 'BEGIN { d = a - b; if (d < 0) d = -d; s = (b < 0 ? -b : b); exit !(b != "" && d <= 1e-8 * s + 1e-300) }' \
+        || mismatch="$mismatch [$quantity $friction $rate: $value vs $truth in $source]"
+done < <(tail -n +2 "$report/table.tsv")
+check "$checked table entries equal their HDF5 dataset or summary.json entry${mismatch:+:$mismatch}" [ -z "$mismatch" ] && [ "$checked" -ge 70 ]
+
+# Only missing or outdated outputs rerun.
+"${smk[@]}" -n > "$work/dry.log" 2>&1
+check "a second run has nothing to do" grep -q "Nothing to be done" "$work/dry.log"
+victim=$work/results/shear/frictional/phi0.6623/r1e-3/F0.03_s1.h5
+rm -f "$victim"
+"${smk[@]}" -n -q > "$work/dry2.log" 2>&1
+planned=$(awk '$1 == "shear" { print $2 }' "$work/dry2.log")
+check "a deleted run is redone alone (shear jobs planned: ${planned:-0})" [ "${planned:-0}" = 1 ]
+"${smk[@]}" -q > "$work/rerun.log" 2>&1
+check "the rerun restores it" [ -s "$victim" ]
+
+# Resume: kill -9 a run once it has checkpointed; run-point resumes it; bit-identical results.
+prep=$work/results/prep/frictional_phi0.6623_s1.h5
+point=(--scene data/scenes/paper_frictional_phi0.6623.ini --particles.count 64 --run.stages shear --packing.from "$prep"
+       rate:1e-3 --shear.strain 0.3 --measure.msd 1 --measure.probe-force Pd2:0.03 --run.checkpoint-interval 0.1)
+workflow/scripts/run-point "$work/killed.h5" "$prep" 1e7 -- "$build/shear_md/shear_md" "${point[@]}" > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 200); do [ -f "$work/killed.h5.checkpoint.h5" ] && break; sleep 0.05; done
+sleep 0.3
+kill -9 "$pid" 2> /dev/null
+wait "$pid" 2> /dev/null
+check "the killed run left a checkpoint and no output" [ -f "$work/killed.h5.checkpoint.h5" ] && [ ! -f "$work/killed.h5" ]
+workflow/scripts/run-point "$work/killed.h5" "$prep" 1e7 -- "$build/shear_md/shear_md" "${point[@]}" > /dev/null 2> "$work/resume.err"
+check "run-point resumes it from the checkpoint" grep -q "resuming from" "$work/resume.err"
+workflow/scripts/run-point "$work/whole.h5" "$prep" 1e7 -- "$build/shear_md/shear_md" "${point[@]}" > /dev/null 2>&1
+check "the resumed run equals an uninterrupted one (h5diff /results and /curves, wall times aside)" \
+    bash -c "h5diff --exclude-path /error_vs_time '$work/killed.h5' '$work/whole.h5' /results && h5diff '$work/killed.h5' '$work/whole.h5' /curves"
+finish

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The paper study's dry run (snakemake -n, data/studies/paper.yaml): the job count of every rule,
+# and a runtime and memory request on every job that goes to a scheduler (slowest runs: hours).
+#   paper_dry_run.sh <source-dir> <work-dir>
+set -u
+src=$1
+work=$2
+cd "$src" || exit 1
+pass=0
+fail=0
+check() {
+    local name=$1
+    shift
+    if "$@"; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
+}
+command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
+rm -rf "$work" && mkdir -p "$work" || exit 1
+# results elsewhere, so that nothing of an existing study counts as done
+snakemake --configfile data/studies/paper.yaml --config "results=$work/results" -n > "$work/dry.log" 2>&1
+check "the dry run succeeds" [ $? -eq 0 ]
+
+# 6 phi x 9 rates x 2 frictions x (1 + 5 forces) shear runs; a scan per grid point; 12 ISF runs;
+# 12 packings and flow-curve fits; the emulsion at 9 rates, each compared; tree and ladder.
+expected="shear=648 scan=108 isf=12 prepare=12 flow_curves=12 emulsion_prepare=1 emulsion_shear=9 anneal=2 compare=9 report=1 all=1 total=815"
+got=$(awk '/^Job stats:/ { on = 1; next } on && NF == 4 && $2 ~ /^[0-9]+$/ { printf "%s=%s ", $1, $2 } on && $1 == "total" { exit }' "$work/dry.log")
+for pair in $expected; do
+    check "job count $pair" bash -c "echo ' $got' | grep -q ' $pair '"
+done
+
+# Each scheduled (non-local) job states runtime [min] and mem_mb.
+awk '
+    /^rule / { rule = $2; sub(":", "", rule); jobs++; if (res) {}; res = 0; pending = 1; next }
+    pending && /^ *resources:/ {
+        pending = 0
+        if ($0 ~ /runtime=[0-9]+/ && $0 ~ /mem_mb=[0-9]+/) ok++
+        else bad = bad " " rule
+        if (match($0, /runtime=[0-9]+/)) { m = substr($0, RSTART + 8, RLENGTH - 8) + 0; total += m; if (m > longest) longest = m }
+    }
+    END { printf "%d %d %d %d %s\n", jobs, ok, total, longest, bad }' "$work/dry.log" > "$work/requests"
+read -r jobs ok total longest bad < "$work/requests"
+check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" [ "$jobs" -eq 792 ] && [ "$ok" -eq "$jobs" ]
+check "the longest request is hours ($((longest / 60)) h)" [ "$longest" -ge 120 ]
+echo "# paper study: 815 jobs, $((total / 60)) core-hours requested (cost.safety included)"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
