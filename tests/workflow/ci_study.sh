@@ -58,7 +58,7 @@ while IFS=$'\t' read -r quantity friction phi rate species value error unit sour
     object=${source#*:}
     case "$file" in
     *.h5) truth=$(h5dump -m %.17g -d "$object" "$file" 2> /dev/null | awk '/\(0\):/ { print $2; exit }') ;;
-    *.json) truth=$(grep -o "\"$object\": [^,}]*" "$file" | head -1 | awk '{ print $2 }') ;;
+    *.json) truth=$(grep -oE "\"$object\": [-+0-9.eE]+" "$file" | head -1 | awk '{ print $2 }') ;;   # the number, not the unit entry
     *) continue ;;
     esac
     checked=$((checked + 1))

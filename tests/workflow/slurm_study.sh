@@ -56,6 +56,16 @@ done
 n=$(echo $ids | wc -w)
 check "every sbatch job COMPLETED ($completed of $n)" [ "$completed" -eq "$n" ]
 check "every sbatch job carries a --time and --mem from the rules' resources ($limits of $n)" [ "$limits" -eq "$n" ]
+# Without grouping, each job is its own sbatch with the rule's runtime and mem_mb: rerun two runs so.
+rm -f "$work/results/shear/frictional/phi0.6623/r1e-2/F0_s1.h5" "$work/results/emulsion/anneal_ladder_s1.h5"
+timeout 300 snakemake --profile workflow/profiles/slurm --configfile data/studies/ci.yaml \
+    --config "results=$work/results" "build=$build" group_below_minutes=-1 > "$work/single.log" 2>&1
+check "two deleted runs rerun as single sbatch jobs (exit code 0; log $work/single.log)" [ $? -eq 0 ]
+singles=$(grep -o "Submitted job [0-9]* with external jobid '[0-9]*'" "$work/single.log" | grep -o "'[0-9]*'" | tr -d "'")
+requests=$(awk '/^rule (shear|anneal):/ { on = 1 } on && /resources:/ { match($0, /runtime=[0-9]+/); r = substr($0, RSTART + 8, RLENGTH - 8); match($0, /mem_mb=[0-9]+/); m = substr($0, RSTART + 7, RLENGTH - 7); print r "min/" m "M"; on = 0 }' "$work/single.log" | sort | tr '\n' ' ')
+granted=$(for id in $singles; do scontrol show job "$id" | awk '{ for (i = 1; i <= NF; ++i) { if ($i ~ /^TimeLimit=/) { split(substr($i, 11), t, ":"); tl = t[1] * 60 + t[2] } if ($i ~ /^MinMemoryNode=/) mem = substr($i, 15) } } END { print tl "min/" mem }'; done | sort | tr '\n' ' ')
+check "their sbatch limits are the rules' requests (requested: $requests; SLURM: $granted)" [ -n "$singles" ] && [ "$requests" = "$granted" ] && [ "$(echo $singles | wc -w)" -eq 2 ]
+
 table=$work/results/report/table.tsv
 rows=$(($(wc -l < "$table" 2> /dev/null || echo 1) - 1))
 nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/)' "$table" 2> /dev/null | wc -l)
