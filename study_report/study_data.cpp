@@ -62,45 +62,64 @@ void addRow(StudyData& s, const std::string& quantity, const std::string& fricti
 StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath)
 {
     StudyData s;
-    // Grid: the unperturbed run (F0) gives D_z, sigma_xy, T_K; each probe force its own chi_z, T_eff.
+    // Grid: the unperturbed runs (F0) give D_z, sigma_xy, T_K; each probe force its own chi_z,
+    // T_eff. Several seeds of a point are pooled by inverse-variance weights.
     using Key = std::tuple<std::string, std::string, std::string>;
-    std::map<Key, GridPoint> grid;
-    std::map<Key, std::vector<Measured>> mobilities, temperatures;
+    struct Runs {
+        std::vector<Measured> rate, diffusion, stress, large, small, all, mobility, temperature;
+    };
+    std::map<Key, Runs> runs;
     std::vector<Key> order;
     for (const ManifestEntry& e : manifest) {
         if (e.kind != "shear") continue;
         const Key key{e.friction, e.phi, e.rate};
         const ResultFile f(e.path);
-        if (!grid.count(key)) order.push_back(key);
-        GridPoint& p = grid[key];
-        p.friction = e.friction, p.phi = e.phi, p.rate = e.rate;
+        if (!runs.count(key)) order.push_back(key);
+        Runs& r = runs[key];
+        const std::string label = " (seed " + e.seed + ")";
         if (std::stod(e.force) == 0.0) {
-            p.shearRate = f.scalar("/results/shear_rate");
-            p.diffusion = f.scalar("/results/all/D_z");
-            p.stress = f.scalar("/results/sigma_xy");
-            p.kineticLarge = f.scalar("/results/large/T_K");
-            p.kineticSmall = f.scalar("/results/small/T_K");
-            p.kineticAll = f.scalar("/results/all/T_K");
-            addRow(s, "D_z", e.friction, e.phi, e.rate, "all", p.diffusion);
-            addRow(s, "sigma_xy", e.friction, e.phi, e.rate, "all", p.stress);
-            addRow(s, "T_K", e.friction, e.phi, e.rate, "large", p.kineticLarge);
-            addRow(s, "T_K", e.friction, e.phi, e.rate, "small", p.kineticSmall);
+            r.rate.push_back(f.scalar("/results/shear_rate"));
+            r.diffusion.push_back(f.scalar("/results/all/D_z"));
+            r.stress.push_back(f.scalar("/results/sigma_xy"));
+            r.large.push_back(f.scalar("/results/large/T_K"));
+            r.small.push_back(f.scalar("/results/small/T_K"));
+            r.all.push_back(f.scalar("/results/all/T_K"));
+            addRow(s, "D_z" + label, e.friction, e.phi, e.rate, "all", r.diffusion.back());
+            addRow(s, "sigma_xy" + label, e.friction, e.phi, e.rate, "all", r.stress.back());
+            addRow(s, "T_K" + label, e.friction, e.phi, e.rate, "large", r.large.back());
+            addRow(s, "T_K" + label, e.friction, e.phi, e.rate, "small", r.small.back());
         } else {
-            const Measured chi = f.scalar("/results/all/chi_z"), teff = f.scalar("/results/all/T_eff");
-            mobilities[key].push_back(chi);
-            temperatures[key].push_back(teff);
-            addRow(s, "chi_z (f = " + e.force + " P d_L^2)", e.friction, e.phi, e.rate, "all", chi);
-            addRow(s, "T_eff (f = " + e.force + " P d_L^2)", e.friction, e.phi, e.rate, "all", teff);
+            r.mobility.push_back(f.scalar("/results/all/chi_z"));
+            r.temperature.push_back(f.scalar("/results/all/T_eff"));
+            addRow(s, "chi_z (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.mobility.back());
+            addRow(s, "T_eff (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.temperature.back());
         }
     }
+    // One seed: the run's own numbers; several: their inverse-variance mean.
+    const auto pooled = [](const std::vector<Measured>& m) { return m.size() == 1 ? m.front() : weightedMean(m); };
     for (const Key& key : order) {
-        GridPoint& p = grid[key];
-        if (p.shearRate.source.empty())
-            throw core::InputError("no unperturbed run (F0) for " + p.friction + " phi = " + p.phi + " r = " + p.rate);
-        p.mobility = weightedMean(mobilities[key]);
-        p.effective = weightedMean(temperatures[key]);
-        addRow(s, "chi_z (mean over forces)", p.friction, p.phi, p.rate, "all", p.mobility);
-        addRow(s, "T_eff (mean over forces)", p.friction, p.phi, p.rate, "all", p.effective);
+        const Runs& r = runs[key];
+        if (r.rate.empty())
+            throw core::InputError("no unperturbed run (F0) for " + std::get<0>(key) + " phi = " + std::get<1>(key) + " r = " + std::get<2>(key));
+        GridPoint p;
+        std::tie(p.friction, p.phi, p.rate) = key;
+        // the rate has no statistical error (set by I and each packing's P): a plain mean
+        p.shearRate = r.rate.front();
+        p.shearRate.value = 0.0;
+        for (const Measured& m : r.rate) p.shearRate.value += m.value / static_cast<double>(r.rate.size());
+        p.diffusion = pooled(r.diffusion);
+        p.stress = pooled(r.stress);
+        p.kineticLarge = pooled(r.large);
+        p.kineticSmall = pooled(r.small);
+        p.kineticAll = pooled(r.all);
+        p.mobility = weightedMean(r.mobility);
+        p.effective = weightedMean(r.temperature);
+        if (r.rate.size() > 1) {
+            addRow(s, "D_z (mean over seeds)", p.friction, p.phi, p.rate, "all", p.diffusion);
+            addRow(s, "sigma_xy (mean over seeds)", p.friction, p.phi, p.rate, "all", p.stress);
+        }
+        addRow(s, "chi_z (mean over forces and seeds)", p.friction, p.phi, p.rate, "all", p.mobility);
+        addRow(s, "T_eff (mean over forces and seeds)", p.friction, p.phi, p.rate, "all", p.effective);
         s.grid.push_back(p);
     }
 
