@@ -404,12 +404,17 @@ private:
         const LeafAnalysis leaf = analyseLeaf(sampler, config_.minimumTolerance, hertz_, config_.skin);
         // How far T_aux had to go: the largest T_aux of the last segment after which E stays within
         // 1e-6 of its final value (relative).
-        double converged = std::numeric_limits<double>::quiet_NaN();
-        for (std::size_t k = energy.size(); k-- > 0;) {
-            if (segment[k] != static_cast<double>(segments - 1)) break;
-            if (std::abs(energy[k] - leaf.energy) > 1e-6 * std::abs(leaf.energy)) break;
-            converged = tAux[k];
-        }
+        const auto convergedAt = [&](double tolerance) {
+            double t = std::numeric_limits<double>::quiet_NaN();
+            for (std::size_t k = energy.size(); k-- > 0;) {
+                if (segment[k] != static_cast<double>(segments - 1)) break;
+                if (std::abs(energy[k] - leaf.energy) > tolerance * std::abs(leaf.energy)) break;
+                t = tAux[k];
+            }
+            return t;
+        };
+        const double converged = convergedAt(1e-6);
+        const double settled = convergedAt(1e-3);
         const auto put = [&](const std::string& name, double v, const char* unit, const std::string& what) {
             file_->writeDataset(results + "/" + name, std::span<const double>(&v, 1), {}, unit, what);
         };
@@ -438,6 +443,7 @@ private:
         put("quench_steps", static_cast<double>(leaf.quenchSteps), "1", "FIRE steps to max|F| < 1e-9 <F_n> (20000: not converged)");
         put("is_minimum_quench", leaf.quenchConverged && leaf.quenchEnergyChange < 1e-6 ? 1.0 : 0.0, "1",
             "1 if a converged FIRE quench of E lowers E by less than 1e-6 relative (distinct jammed states differ by ~1e-4)");
+        put("T_aux_settled", settled, "J", "largest T_aux of the last segment after which E stays within 1e-3 of E_final");
         put("T_aux_converged", converged, "J", "largest T_aux of the last segment after which E stays within 1e-6 of E_final");
         file_->setAttribute(results, "leaf", static_cast<std::int64_t>(schedule_.isLeaf(path.name) ? 1 : 0));
         rows_.push_back({path.name, schedule_.isLeaf(path.name), sampler.tStar(), leaf, held.ratio, held.error, heldTAux,

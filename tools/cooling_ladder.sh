@@ -14,7 +14,7 @@ seeds=$1 hold=$2 cool=$3 leaf=$4 tstars=$5 taux=${6:-1} tauxEnd=${7:-1e-12}
 for n in "$seeds" "$hold" "$cool" "$leaf"; do
     [[ $n =~ ^[1-9][0-9]*$ ]] || { echo "cooling_ladder.sh: '$n' is not a positive integer (SEEDS HOLD COOL LEAF)" >&2; exit 2; }
 done
-echo "# written by tools/cooling_ladder.sh $*"
+echo "# written by: tools/cooling_ladder.sh $(printf "%q " "$@")"
 printf '[schedule]\ntemperature-unit = particle-energy\nsample-every = 500\n'
 for ((s = 1; s <= seeds; s++)); do
     parent=""

@@ -39,11 +39,13 @@ emulsion:                    # the 200-particle emulsion of the ergodicity test
   probe_force: "0.04"        # units of P d_L^2 (0.01 N at P = 2.5e7 Pa, as scripts/run-study)
   strain: 0.3
   samples: 1000
+  inherent_every: 50         # 20 quenches: the compare control runs too
 
 anneal:
   schedules: {ladder: data/schedules/ci_ladder.ini}
 compare:
   anneal: [ladder]           # the schedules whose leaves give E_final(T*)
+  target_strain: 3           # exercises the extrapolation of the error bars
   discard: 0.2
   bootstrap: 200
 

@@ -41,11 +41,16 @@ emulsion:                    # scripts/run-study's data/studies/ergodicity_N200.
   probe_force: "0.04"        # 0.01 N at P = 2.5e7 Pa
   strain: 1
   samples: 4000
+  inherent_every: 20         # quenches to the inherent structures, the compare control
 
 anneal:
-  schedules: {ladder: data/schedules/default_ladder.ini}
+  # scripts/run-study's cooling ladder and its 4x shorter twin (tools/cooling_ladder.sh)
+  schedules: {ladder: data/schedules/cooling_ladder.ini, shorter: data/schedules/cooling_ladder_shorter.ini}
 compare:
   anneal: [ladder]
+  anneal_shorter: [shorter]  # the convergence check in annealing length
+  target_strain: 10          # error bars extrapolated to the paper-length study
+  target_seeds: 10
   discard: 0.2
   bootstrap: 2000
 

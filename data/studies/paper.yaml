@@ -54,12 +54,18 @@ emulsion:
   probe_force: "0.04"
   strain: 3
   samples: 4000
+  inherent_every: 20
 
 anneal:
-  # the annealing tree and the T* ladder (data/schedules/); re-point by editing these paths
-  schedules: {tree: data/schedules/paper.ini, ladder: data/schedules/tstar_ladder.ini}
+  # the annealing tree and scripts/run-study --paper's cooling ladder with its 4x shorter twin
+  # (data/schedules/); re-point by editing these paths
+  schedules: {tree: data/schedules/paper.ini, ladder: data/schedules/cooling_ladder_paper.ini,
+              shorter: data/schedules/cooling_ladder_paper_shorter.ini}
 compare:
   anneal: [ladder]           # E_final(T*) from the ladder's leaves
+  anneal_shorter: [shorter]
+  target_strain: 10
+  target_seeds: 10
   discard: 0.2
   bootstrap: 2000
 

@@ -22,7 +22,7 @@ check "the dry run succeeds" [ $? -eq 0 ]
 
 # 6 phi x 9 rates x 2 frictions x (1 + 5 forces) shear runs; a scan per grid point; 12 ISF runs;
 # 12 packings and flow-curve fits; the emulsion at 9 rates, each compared; tree and ladder.
-expected="shear=648 scan=108 isf=12 prepare=12 flow_curves=12 emulsion_prepare=1 emulsion_shear=9 anneal=2 compare=9 report=1 all=1 total=815"
+expected="shear=648 scan=108 isf=12 prepare=12 flow_curves=12 emulsion_prepare=1 emulsion_shear=9 anneal=3 compare=9 report=1 all=1 total=816"
 got=$(awk '/^Job stats:/ { on = 1; next } on && NF == 4 && $2 ~ /^[0-9]+$/ { printf "%s=%s ", $1, $2 } on && $1 == "total" { exit }' "$work/dry.log")
 for pair in $expected; do
     check "job count $pair" bash -c "echo ' $got' | grep -q ' $pair '"
@@ -39,8 +39,8 @@ awk '
     }
     END { printf "%d %d %d %d %s\n", jobs, ok, total, longest, bad }' "$work/dry.log" > "$work/requests"
 read -r jobs ok total longest bad < "$work/requests"
-check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" [ "$jobs" -eq 792 ] && [ "$ok" -eq "$jobs" ]
+check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" [ "$jobs" -eq 793 ] && [ "$ok" -eq "$jobs" ]
 check "the longest request is hours ($((longest / 60)) h)" [ "$longest" -ge 120 ]
-echo "# paper study: 815 jobs, $((total / 60)) core-hours requested (cost.safety included)"
+echo "# paper study: 816 jobs, $((total / 60)) core-hours requested (cost.safety included)"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
