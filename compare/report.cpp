@@ -12,6 +12,8 @@
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,29 @@ struct Extrapolation {
     double logSlope = std::numeric_limits<double>::quiet_NaN(); ///< shear_md's measured d ln σ(T_eff)/d ln t
 };
 
+/// σ(X_E) split into its parts from the ladder's seeds (a bootstrap over the seeds alone, the shear
+/// blocks held at their mean) and from the shear (the rest, in quadrature) [J].
+std::pair<double, double> compactivityErrorParts(const Comparison& c)
+{
+    const std::vector<double> held(c.shearBlockMeans.size(), c.distribution.mean);
+    const Compactivity seedsOnly = compactivity(c.ladder, held, c.settings.replicas, c.settings.seed);
+    const double total = c.compactivity.standardError;
+    const double ladder = std::isfinite(seedsOnly.standardError) ? std::min(seedsOnly.standardError, total) : 0.0;
+    return {ladder, std::sqrt(std::max(0.0, total * total - ladder * ladder))};
+}
+
+/// The largest relative change of σ(X_E/T_eff) that a correlation between ⟨E⟩_shear and T_eff
+/// (both from the same shear run, |ρ| ≤ 1) could make: the ratio's variance gains at most
+/// 2 (σ_X,shear/X)(σ_T/T) relative to (σ_X/X)² + (σ_T/T)².
+double correlationBound(const Comparison& c)
+{
+    if (!std::isfinite(c.compactivity.value)) return std::numeric_limits<double>::quiet_NaN();
+    const double x = compactivityErrorParts(c).second / c.compactivity.value;
+    const double t = c.effectiveTemperatureError / c.effectiveTemperature;
+    const double q = c.compactivity.standardError / c.compactivity.value;
+    return std::sqrt(1.0 + 2.0 * x * t / (q * q + t * t)) - 1.0;
+}
+
 Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
 {
     Extrapolation e;
@@ -88,11 +113,7 @@ Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
     }
     e.ladderPart = e.shearPart = e.compactivityError = e.ratioError = std::numeric_limits<double>::quiet_NaN();
     if (!std::isfinite(c.compactivity.value)) return e; // no X_E: only T_eff's error extrapolates
-    const std::vector<double> held(c.shearBlockMeans.size(), c.distribution.mean);
-    const Compactivity seedsOnly = compactivity(c.ladder, held, c.settings.replicas, c.settings.seed);
-    const double total = c.compactivity.standardError;
-    e.ladderPart = std::isfinite(seedsOnly.standardError) ? std::min(seedsOnly.standardError, total) : 0.0;
-    e.shearPart = std::sqrt(std::max(0.0, total * total - e.ladderPart * e.ladderPart));
+    std::tie(e.ladderPart, e.shearPart) = compactivityErrorParts(c);
     e.compactivityError = std::hypot(e.ladderPart * seedScale, e.shearPart * timeScale);
     e.ratioError = compactivityOverEffectiveTemperature(c.compactivity.value, e.compactivityError, c.effectiveTemperature,
                                                         e.effectiveTemperatureError).standardError;
@@ -304,7 +325,10 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         std::ostringstream m;
         m << "X_E: bootstrap over the seeds of every T* and " << c.shearBlockMeans.size() << " shear blocks, " << c.compactivity.replicas
           << " replicas, " << c.compactivity.failedReplicas << " without a root; the first " << 100.0 * c.settings.discard
-          << "% of each shear series is dropped as the transient. E_final(T*) is interpolated in ln T* (" << c.curveMethod << ").";
+          << "% of each shear series is dropped as the transient. E_final(T*) is interpolated in ln T* (" << c.curveMethod << ")."
+          << " The ratio's error treats X_E and T_eff as independent; both use the same shear run, and a correlation between "
+             "⟨E⟩_shear and T_eff could change σ(X_E/T_eff) by at most "
+          << show(100.0 * correlationBound(c), 2) << "% (X_E's error from the shear blocks against the whole).";
         r << paragraph(m.str());
     }
     std::size_t minima = 0;
@@ -400,6 +424,8 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
 
 void writeFigures(const Comparison& c, const std::string& dir)
 {
+    // What each leaf contributes, as gnuplot text.
+    const std::string leafLabel = c.shear.front().energyName == "inherent_energy" ? "E_{inherent}" : "E_{final}";
     {
         std::ofstream h = openOut(dir + "/energy_distribution.dat");
         h << "# E_centre[J] density[J^-1] density_err[J^-1] bin_width[J]\n";
@@ -483,7 +509,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "do for [ext in \"png svg\"] {\n"
       << "  if (ext eq \"png\") { set terminal pngcairo size 900,600 enhanced font \",11\" } else { set terminal svg size 900,600 enhanced font \",11\" }\n"
       << "  set output \"energy_distribution.\".ext\n"
-      << "  set title \"Shear energy distribution and annealed E_{final}\"\n"
+      << "  set title \"Shear energy distribution and annealed " << leafLabel << "\"\n"
       << "  set xlabel \"E [J]\"; set ylabel \"probability density [J^{-1}]\"; unset logscale\n"
       << "  set format x \"%.4g\"; set format y \"%.3g\"; set autoscale\n"
       << "  set style fill transparent solid 0.3; set key top right\n"
@@ -491,11 +517,11 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  plot \"energy_distribution.dat\" u 1:2:4 w boxes lc rgb \"#3060c0\" t \"shear (" << 100.0 * c.distribution.coverage
       << "% band shaded)\", \\\n"
       << "       \"\" u 1:2:3 w yerrorbars lc rgb \"#203080\" pt 7 ps 0.4 t \"block-average error\", \\\n"
-      << "       \"leaves.dat\" u 1:(0):(0):(Ptop) w vectors nohead lc rgb \"#c03020\" dt 2 t \"E_{final} of the leaves\"\n"
+      << "       \"leaves.dat\" u 1:(0):(0):(Ptop) w vectors nohead lc rgb \"#c03020\" dt 2 t \"" << leafLabel << " of the leaves\"\n"
       << "  unset object 1\n"
       << "  set output \"energy_curve.\".ext\n"
-      << "  set title \"E_{final}(T*) from the annealing ladder\"\n"
-      << "  set xlabel \"T* [J]\"; set ylabel \"E_{final} [J]\"; set logscale x; set format x \"%.0e\"; set key bottom right\n"
+      << "  set title \"" << leafLabel << "(T*) from the annealing ladder\"\n"
+      << "  set xlabel \"T* [J]\"; set ylabel \"" << leafLabel << " [J]\"; set logscale x; set format x \"%.0e\"; set key bottom right\n"
       << "  set format y \"%.6g\"; set xrange [Xmin:Xmax]; set yrange [Ymin:Ymax]\n"
       << "  set arrow 1 from graph 0, first Emean to graph 1, first Emean nohead lc rgb \"#3060c0\"\n"
       << "  if (XE > 0) { set arrow 2 from XE, graph 0 to XE, graph 1 nohead lc rgb \"#c03020\" lw 2 } else { unset arrow 2 }\n"

@@ -73,6 +73,13 @@ awk -v a="$inherent" -v b="$elastic" 'BEGIN { exit !(a > 0 && a <= b) }' \
     --out report3 --blocks 4 --bootstrap 200 > compare3.log 2> compare3.err || fail "compare with the checks failed: $(cat compare3.err)"
 grep -q 'Convergence in annealing length' report3/report.md || fail "no convergence section"
 grep -q '"extrapolated": {"shear_strain": 1,' report3/summary.json || fail "no extrapolation in the summary"
+# The extrapolation is the (run time)^(-1/2) law: sigma(T_eff) at strain 1 = sigma now * sqrt(0.004/1),
+# to 2%: the run time is that of the last sample, within one of 40 sampling intervals (2.5%, so
+# 1.25% in the square root) of strain/rate.
+now=$(grep -o '"T_eff_err": [-0-9.e+]*' report3/summary.json | head -1 | grep -o '[-0-9.e+]*$')
+later=$(grep -o '"extrapolated": {[^}]*' report3/summary.json | grep -o '"T_eff_err": [-0-9.e+]*' | grep -o '[-0-9.e+]*$')
+awk -v a="$later" -v b="$now" 'BEGIN { r = a / (b * sqrt(0.004)); exit !(r > 0.98 && r < 1.02) }' \
+    || fail "extrapolated T_eff_err = $later is not $now * sqrt(0.004)"
 # Without inherent structures in the shear run the control is skipped, and the report says why.
 "$compare" --shear noinherent.h5 --anneal anneal.h5 --out report4 --blocks 4 --bootstrap 50 > /dev/null 2>&1 \
     || fail "compare without inherent structures failed"
