@@ -11,13 +11,7 @@ src=$1
 build=$2
 work=$3
 cd "$src" || exit 1
-pass=0
-fail=0
-check() {  # check NAME COMMAND...: one assertion
-    local name=$1
-    shift
-    if "$@"; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
-}
+. tests/workflow/assertions.sh
 finish() { echo "$pass passed, $fail failed"; [ "$fail" -eq 0 ]; exit; }
 command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
 rm -rf "$work" && mkdir -p "$work" || exit 1

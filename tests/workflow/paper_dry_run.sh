@@ -7,13 +7,7 @@ set -u
 src=$1
 work=$2
 cd "$src" || exit 1
-pass=0
-fail=0
-check() {
-    local name=$1
-    shift
-    if "$@"; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
-}
+. tests/workflow/assertions.sh
 command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
 rm -rf "$work" && mkdir -p "$work" || exit 1
 # results elsewhere, so that nothing of an existing study counts as done

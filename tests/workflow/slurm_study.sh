@@ -11,13 +11,7 @@ src=$1
 build=$2
 work=$3
 cd "$src" || exit 1
-pass=0
-fail=0
-check() {
-    local name=$1
-    shift
-    if "$@"; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
-}
+. tests/workflow/assertions.sh
 if [ "$(id -u)" -ne 0 ]; then
     echo "FAIL - the SLURM test needs root: scripts/local-slurm runs munged, slurmctld and slurmd as root (CI runs as root)"
     exit 1
