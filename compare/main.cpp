@@ -160,8 +160,7 @@ int main(int argc, char** argv)
         if (shorter)
             std::cout << "shorter anneal: X_E = " << shorter->compactivity.value << " +- " << shorter->compactivity.standardError
                       << " J, X_E/T_eff = " << shorter->ratio.value << " +- " << shorter->ratio.standardError << "\n";
-        std::cout
-                  << "report: " << (fs::path(out) / "index.html").string() << " (and report.md, summary.json)\n";
+        std::cout << "report: " << (fs::path(out) / "index.html").string() << " (and report.md, summary.json)\n";
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "compare: error: " << e.what() << "\n";

@@ -613,6 +613,8 @@ private:
                       << " +- " << std::setprecision(2) << e.standardError << " J"
                       << (unconvergedQuenches_ ? "  [" + std::to_string(unconvergedQuenches_) + " quenches not converged]" : std::string()) << "\n";
             writeResult(*file_, "inherent_energy", e.mean, e.standardError, "J", "E of the inherent structures (minimum below each quenched state)");
+            writeResult(*file_, "inherent_quenches_not_converged", static_cast<double>(unconvergedQuenches_), 0.0, "1",
+                        "quenches that did not reach max|F| < 1e-9 <F_n> in 20000 FIRE steps (their E is still recorded)");
         }
         writeResult(*file_, "coordination", estimate(3).mean, estimate(3).standardError, "1", "Z, rattlers excluded");
         writeResult(*file_, "all/T_K", estimate(4).mean, estimate(4).standardError, "J", "kinetic temperature");

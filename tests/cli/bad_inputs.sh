@@ -10,8 +10,9 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 passed=0
 failed=0
 # A fast valid configuration that each case breaks in one place.
-base=(--packing.phi 0.5 --prepare.compression-time 1 --prepare.min-relaxation-time 1
-      --prepare.max-relaxation-time 5 --shear.strain 0.001 --shear.rate 1000 --contact.friction 0)
+fast=(--packing.phi 0.5 --prepare.compression-time 1 --prepare.min-relaxation-time 1
+      --prepare.max-relaxation-time 5 --shear.strain 0.001 --shear.rate 1000)
+base=("${fast[@]}" --contact.friction 0)
 n50=(--particles.count 50)
 
 check() {  # check <name> <expected word in message> <args...>
@@ -78,6 +79,8 @@ check skin-zero              "neighbor.skin"         "${base[@]}" "${n50[@]}" --
 check switch-on-with-probe  "measure.switch-on-force" "${base[@]}" "${n50[@]}" --measure.switch-on-force 1e-3 --measure.probe-force 1e-3 --out out.h5
 check isf-with-probe        "measure.isf-force"     "${base[@]}" "${n50[@]}" --measure.isf-force 1e-3 --measure.probe-force 1e-3 --out out.h5
 check few-samples            "output.samples"        "${base[@]}" "${n50[@]}" --output.samples 3 --out out.h5
+check negative-inherent      "measure.inherent-every" "${base[@]}" "${n50[@]}" --measure.inherent-every -1 --out out.h5
+check inherent-frictional  "contact.friction = 0"  "${fast[@]}" --contact.friction 0.3 "${n50[@]}" --measure.inherent-every 5 --out out.h5
 
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]
