@@ -29,7 +29,7 @@ add_subdirectory(libcore)
 add_subdirectory(shear_md)
 add_subdirectory(edwards_anneal)
 add_subdirectory(compare)
-add_subdirectory(study_report)
+add_subdirectory(workflow/study_report)
 add_subdirectory(bench)
 
 if(GRANTHERM_BUILD_TESTS)
