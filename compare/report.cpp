@@ -55,6 +55,36 @@ std::string withError(double x, double e)
     return s.str();
 }
 
+/// The convergence of E_final(T*) in annealing length: per common T* the shift (this − shorter)
+/// over the combined standard error, and Stouffer's combination Σz/√n of those shifts, which sees a
+/// systematic drift that no single T* resolves. Converged when |Σz/√n| is below the two-sided
+/// critical z of the verdict's confidence.
+struct LengthConvergence {
+    std::vector<double> tStar, shift;   ///< per common T*: T* [J], shift/SE [1]
+    double combined = std::numeric_limits<double>::quiet_NaN(); ///< Σz/√n [1]
+    bool converged = false;
+};
+
+LengthConvergence lengthConvergence(const Comparison& c, const Comparison& shorter)
+{
+    LengthConvergence out;
+    double sum = 0.0;
+    for (const LadderPoint& p : c.ladder)
+        for (const LadderPoint& q : shorter.ladder)
+            if (std::abs(q.tStar - p.tStar) <= 1e-6 * p.tStar) {
+                const double z = (p.energyMean - q.energyMean) / std::hypot(p.energyError, q.energyError);
+                if (!std::isfinite(z)) continue;
+                out.tStar.push_back(p.tStar);
+                out.shift.push_back(z);
+                sum += z;
+            }
+    if (!out.shift.empty()) {
+        out.combined = sum / std::sqrt(static_cast<double>(out.shift.size()));
+        out.converged = std::abs(out.combined) <= c.verdict.zCritical;
+    }
+    return out;
+}
+
 /// The errors of a longer study, from the error-against-run-time scaling: statistical errors fall
 /// as (run time)^(-1/2) and as (seeds)^(-1/2). X_E's variance is split into the ladder's part (a
 /// bootstrap over the seeds alone, the shear blocks held at their mean) and the shear's (the rest).
@@ -67,6 +97,7 @@ struct Extrapolation {
     double compactivityError = 0.0;           ///< σ(X_E) at the target [J]
     double ratioError = 0.0;                  ///< σ(X_E/T_eff) at the target [1]
     double logSlope = std::numeric_limits<double>::quiet_NaN(); ///< shear_md's measured d ln σ(T_eff)/d ln t
+    double effectiveTemperatureErrorAtSlope = std::numeric_limits<double>::quiet_NaN(); ///< σ(T_eff) at the target at that slope [J]
 };
 
 /// σ(X_E) split into its parts from the ladder's seeds (a bootstrap over the seeds alone, the shear
@@ -110,6 +141,8 @@ Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
         const std::size_t a = first.prefixTime.size() / 2, b = first.prefixTime.size() - 1; // the later half: past the transient
         e.logSlope = std::log(first.prefixEffectiveTemperatureError[b] / first.prefixEffectiveTemperatureError[a]) /
                      std::log(first.prefixTime[b] / first.prefixTime[a]);
+        if (std::isfinite(e.logSlope))
+            e.effectiveTemperatureErrorAtSlope = c.effectiveTemperatureError * std::pow(e.targetTime / e.runTime, e.logSlope);
     }
     e.ladderPart = e.shearPart = e.compactivityError = e.ratioError = std::numeric_limits<double>::quiet_NaN();
     if (!std::isfinite(c.compactivity.value)) return e; // no X_E: only T_eff's error extrapolates
@@ -258,7 +291,9 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
     }
     if (ctx.shorter) {
         const Comparison& k = *ctx.shorter;
-        j << "  \"shorter_anneal\": {\"X_E\": " << number(k.compactivity.value) << ", \"X_E_err\": " << number(k.compactivity.standardError)
+        const LengthConvergence lc = lengthConvergence(c, k);
+        j << "  \"shorter_anneal\": {\"combined_z\": " << number(lc.combined) << ", \"converged\": " << (lc.converged ? "true" : "false")
+          << ", \"X_E\": " << number(k.compactivity.value) << ", \"X_E_err\": " << number(k.compactivity.standardError)
           << ", \"ratio\": " << number(k.ratio.value) << ", \"verdict\": " << quoted(k.verdict.outcome)
           << ", \"shear_energy_position\": " << quoted(k.shearEnergyPosition) << "},\n";
     }
@@ -267,6 +302,7 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
         j << "  \"extrapolated\": {\"shear_strain\": " << number(ctx.targetStrain) << ", \"shear_time\": " << number(e.targetTime)
           << ", \"seeds\": " << e.targetSeeds << ", \"T_eff_err\": " << number(e.effectiveTemperatureError)
           << ", \"X_E_err\": " << number(e.compactivityError) << ", \"ratio_err\": " << number(e.ratioError)
+          << ", \"T_eff_err_at_measured_slope\": " << number(e.effectiveTemperatureErrorAtSlope) << ", \"measured_slope\": " << number(e.logSlope)
           << ", \"X_E_err_ladder_now\": " << number(e.ladderPart) << ", \"X_E_err_shear_now\": " << number(e.shearPart) << "},\n";
     j << "  \"inputs\": [";
     bool first = true;
@@ -306,6 +342,12 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         std::ostringstream v;
         v << "Verdict: " << bold(c.verdict.outcome) << " at " << 100.0 * c.verdict.confidence << "% confidence. "
           << verdictSentence(c) << ". Both sides are compared on " << energy << ".";
+        if (ctx.shorter) {
+            const LengthConvergence lc = lengthConvergence(c, *ctx.shorter);
+            if (!lc.converged && std::isfinite(lc.combined))
+                v << " " << bold("But E_final(T*) is not converged in annealing length") << " (the shorter ladder differs by a combined z = "
+                  << show(lc.combined, 3) << "; see below): the verdict is that of this annealing protocol.";
+        }
         r << paragraph(v.str());
     }
     Table key({"quantity", "value", "standard error", "unit", "/(P d_L³)"});
@@ -353,6 +395,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         t.add({"annealed for a shorter time", withError(k.compactivity.value, k.compactivity.standardError),
                withError(k.ratio.value, k.ratio.standardError), k.shearEnergyPosition, k.verdict.outcome});
         r << t.text(html);
+        const LengthConvergence lc = lengthConvergence(c, k);
         Table e({"T* [J]", leafEnergy + ", this ladder [J]", leafEnergy + ", shorter [J]", "shift / combined SE"});
         for (const LadderPoint& p : c.ladder)
             for (const LadderPoint& q : k.ladder)
@@ -360,8 +403,14 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
                     e.add({show(p.tStar), withError(p.energyMean, p.energyError), withError(q.energyMean, q.energyError),
                            show((p.energyMean - q.energyMean) / std::hypot(p.energyError, q.energyError), 2)});
         r << e.text(html);
-        r << paragraph("A shift of many standard errors between the two annealing lengths means that E_final(T*) still depends on "
-                       "the annealing protocol: X_E is then a property of the protocol, not yet of the measure.");
+        std::ostringstream m;
+        m << "Combined over the " << lc.shift.size() << " common T* (Σz/√n, which sees a drift that no single T* resolves; the T* of "
+             "one seed share a trunk in a cooling ladder, so the z are positively correlated and this overstates the significance "
+             "somewhat): z = "
+          << show(lc.combined, 3) << ", so E_final(T*) is " << bold(lc.converged ? "converged" : "not converged")
+          << " in annealing length at " << 100.0 * c.settings.confidence << "% confidence"
+          << (lc.converged ? "." : ": it still depends on the annealing protocol, and X_E with it; a longer ladder is needed.");
+        r << paragraph(m.str());
     }
     if (ctx.control || !ctx.controlNote.empty()) {
         const bool controlInherent = ctx.control && ctx.control->shear.front().energyName == "inherent_energy";
@@ -389,6 +438,9 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
              "over the later half of the run is "
           << show(e.logSlope, 2) << ". X_E's error now splits into " << show(e.ladderPart, 2) << " J from the ladder's seeds and "
           << show(e.shearPart, 2) << " J from the shear blocks.";
+        m << " If σ(T_eff) kept shrinking at that measured slope instead of −½, it would be " << show(e.effectiveTemperatureErrorAtSlope, 2)
+          << " J at the target: the −½ law is the statistical limit, reached only once the errors are dominated by independent "
+             "blocks (a mobility error that does not shrink, e.g. from slow drifts of the probe response, keeps the slope above −½).";
         r << paragraph(m.str());
         Table t({"", "shear time [s]", "strain", "seeds per T*", "σ(T_eff) [J]", "σ(X_E) [J]", "σ(X_E/T_eff)"});
         t.add({"this study", show(e.runTime, 3), show(e.runTime * c.shear.front().shearRate, 3), std::to_string(e.seeds),
