@@ -72,6 +72,9 @@ awk -v a="$inherent" -v b="$elastic" 'BEGIN { exit !(a > 0 && a <= b) }' \
 "$compare" --shear shear.h5 --anneal anneal.h5 --anneal-shorter anneal.h5 --target-strain 1 --target-seeds 8 \
     --out report3 --blocks 4 --bootstrap 200 > compare3.log 2> compare3.err || fail "compare with the checks failed: $(cat compare3.err)"
 grep -q 'Convergence in annealing length' report3/report.md || fail "no convergence section"
+# The same ladder as its own shorter twin: every shift is 0, so the combined z is 0 and it is converged.
+grep -q '"shorter_anneal": {"combined_z": 0, "converged": true' report3/summary.json \
+    || fail "a ladder against itself is not converged with z = 0: $(grep -o '"shorter_anneal": {[^}]*' report3/summary.json)"
 grep -q '"extrapolated": {"shear_strain": 1,' report3/summary.json || fail "no extrapolation in the summary"
 # The extrapolation is the (run time)^(-1/2) law: sigma(T_eff) at strain 1 = sigma now * sqrt(0.004/1),
 # to 2%: the run time is that of the last sample, within one of 40 sampling intervals (2.5%, so
