@@ -28,6 +28,8 @@ add_library(core STATIC
   src/edwards/schedule.cpp
   src/edwards/edwards_sampler.cpp
   src/minimize/inherent_structure.cpp
+  src/minimize/stationary_point.cpp
+  src/edwards/end_state.cpp
 )
 add_library(grantherm::core ALIAS core)
 target_include_directories(core PUBLIC
