@@ -16,7 +16,8 @@ struct Leaf {
     std::string name;   ///< path name
     double tStar;       ///< T* [J]
     double energyFinal; ///< E_final at T_aux → 0 [J]
-    bool isMinimum;     ///< the end state is a minimum of E (not a saddle)
+    bool isMinimum;     ///< the end state is a minimum of E (force-balanced, no negative mode)
+    std::string endState; ///< its class (core/edwards/end_state.hpp): minimum, saddle, quasi-stationary, near-stationary, unresolved
 };
 
 /// The leaves of one T*: their mean E_final and its standard error over the independent seeds.

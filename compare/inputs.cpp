@@ -132,8 +132,10 @@ AnnealInput readAnneal(const std::string& path, EnergyKind kind)
         const std::string energy = group + (kind == EnergyKind::Inherent ? "/E_inherent" : "/E_final");
         if (!f.hasObject(energy))
             throw core::InputError(path + ": missing result " + energy + " (an edwards_anneal older than the inherent structures?)");
+        if (!f.hasAttribute(group, "end_state"))
+            throw core::InputError(path + ": missing attribute end_state of " + group + " (an edwards_anneal older than the end-state classification?)");
         a.leaves.push_back({name, scalar(f, path, group + "/T_star"), scalar(f, path, energy),
-                            scalar(f, path, group + "/is_minimum") > 0.5});
+                            scalar(f, path, group + "/is_minimum") > 0.5, f.stringAttribute(group, "end_state")});
     }
     if (a.leaves.empty()) throw core::InputError(path + ": missing result: no leaf path under /results/paths");
     for (const std::string& name : f.childNames("/paths")) {

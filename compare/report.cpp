@@ -232,6 +232,34 @@ std::string verdictSentence(const Comparison& c)
     return r.str();
 }
 
+/// The classes of core/edwards/end_state.hpp, in the order the report lists them.
+const std::vector<std::string> kEndStates{"minimum", "saddle", "quasi-stationary", "near-stationary", "unresolved"};
+
+/// Per T* of the ladder (and "all" last): how many leaves end in each class of kEndStates.
+struct EndStateCount {
+    std::string tStar; ///< shown T* [J], or "all"
+    std::vector<std::size_t> count; ///< per class of kEndStates
+    std::size_t leaves = 0;
+};
+
+std::vector<EndStateCount> endStateCounts(const Comparison& c)
+{
+    std::vector<EndStateCount> out;
+    EndStateCount all{"all", std::vector<std::size_t>(kEndStates.size(), 0)};
+    for (const LadderPoint& p : c.ladder) {
+        EndStateCount row{show(p.tStar), std::vector<std::size_t>(kEndStates.size(), 0)};
+        for (const LeafVerdict& l : c.leaves) {
+            if (std::abs(l.leaf.tStar - p.tStar) > 1e-6 * p.tStar) continue;
+            for (std::size_t k = 0; k < kEndStates.size(); ++k)
+                if (l.leaf.endState == kEndStates[k]) ++row.count[k], ++all.count[k];
+            ++row.leaves, ++all.leaves;
+        }
+        out.push_back(row);
+    }
+    out.push_back(all);
+    return out;
+}
+
 void writeSummary(const Comparison& c, const std::string& dir, const std::string& codeVersion, const ReportContext& ctx)
 {
     std::ofstream j = openOut(dir + "/summary.json");
@@ -276,8 +304,16 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
         const LeafVerdict& l = c.leaves[i];
         j << (i ? ",\n    " : "\n    ") << "{\"name\": " << quoted(l.leaf.name) << ", \"file\": " << quoted(l.source)
           << ", \"T_star\": " << number(l.leaf.tStar) << ", \"E_final\": " << number(l.leaf.energyFinal)
-          << ", \"is_minimum\": " << (l.leaf.isMinimum ? "true" : "false")
+          << ", \"is_minimum\": " << (l.leaf.isMinimum ? "true" : "false") << ", \"end_state\": " << quoted(l.leaf.endState)
           << ", \"inside_shear_distribution\": " << (l.inside ? "true" : "false") << "}";
+    }
+    j << "],\n  \"end_states\": [";
+    const std::vector<EndStateCount> classes = endStateCounts(c);
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+        j << (i ? ",\n    " : "\n    ") << "{\"T_star\": " << (classes[i].tStar == "all" ? quoted("all") : classes[i].tStar)
+          << ", \"leaves\": " << classes[i].leaves;
+        for (std::size_t k = 0; k < kEndStates.size(); ++k) j << ", " << quoted(kEndStates[k]) << ": " << classes[i].count[k];
+        j << "}";
     }
     j << "],\n";
     if (ctx.control) {
@@ -373,18 +409,28 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
           << show(100.0 * correlationBound(c), 2) << "% (X_E's error from the shear blocks against the whole).";
         r << paragraph(m.str());
     }
-    std::size_t minima = 0;
-    for (const LeafVerdict& l : c.leaves) minima += l.leaf.isMinimum ? 1 : 0;
+    const std::vector<EndStateCount> classes = endStateCounts(c);
     {
+        const EndStateCount& all = classes.back();
         std::ostringstream m;
         m << "Measure tested: e^(−E/T*) over the stationary points of E, each weighted by 1/|det H| (Makse–Kurchan, "
-             "physics.md §6.3 and §9); not the basin volume, not a flat measure. Annealing paths whose end is a minimum of E: "
-          << minima << " of " << c.leaves.size()
-          << (minima < c.leaves.size() ? "; the others end with residual forces (E_J > 0 as T_aux → 0: the slow modes of E_J "
-                                         "freeze) or on saddles, so the sampler realises that measure only approximately"
-                                       : "")
-          << ".";
+             "physics.md §6.3 and §9); not the basin volume, not a flat measure. The annealed end states, classified "
+             "(core/edwards/end_state: a minimum or saddle needs max|F| < 10⁻⁶⟨F_n⟩): "
+          << all.count[0] << " minima, " << all.count[1] << " saddles, " << bold(std::to_string(all.count[2]) + " quasi-stationary")
+          << " (local minima of E_J = c_J|∇E|² with E_J > 0: the residual force lies in soft modes of the Hessian, where "
+             "∇E_J = −2c_J H F vanishes), "
+          << all.count[3] << " near a stationary point and " << all.count[4] << " unresolved, of " << all.leaves << " leaves."
+          << (all.count[0] + all.count[1] < all.leaves ? " Where the ends are not stationary points the sampler does not realise "
+                                                         "that measure: the T_aux → 0 limit freezes before it."
+                                                       : "");
         r << paragraph(m.str());
+        Table t({"T* [J]", "leaves", "minimum", "saddle", "quasi-stationary", "near-stationary", "unresolved"});
+        for (const EndStateCount& row : classes) {
+            std::vector<std::string> cells{row.tStar, std::to_string(row.leaves)};
+            for (const std::size_t n : row.count) cells.push_back(std::to_string(n));
+            t.add(cells);
+        }
+        r << t.text(html);
     }
     if (ctx.shorter) {
         const Comparison& k = *ctx.shorter;
@@ -455,9 +501,9 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         ladder.add({show(p.tStar), show(p.tStar / c.effectiveTemperature, 3), std::to_string(p.energies.size()), show(p.energyMean, 6),
                     show(p.energyError, 2)});
     r << ladder.text(html);
-    Table leaves({"leaf", "T* [J]", leafEnergy + " [J]", "end state a minimum", "inside the shear " + show(100.0 * c.distribution.coverage, 3) + "%"});
+    Table leaves({"leaf", "T* [J]", leafEnergy + " [J]", "end state", "inside the shear " + show(100.0 * c.distribution.coverage, 3) + "%"});
     for (const LeafVerdict& l : c.leaves)
-        leaves.add({l.leaf.name, show(l.leaf.tStar), show(l.leaf.energyFinal, 6), l.leaf.isMinimum ? "yes" : "no", l.inside ? "inside" : "outside"});
+        leaves.add({l.leaf.name, show(l.leaf.tStar), show(l.leaf.energyFinal, 6), l.leaf.endState, l.inside ? "inside" : "outside"});
     r << leaves.text(html);
     r << heading("Figures");
     r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of every annealed leaf");

@@ -24,7 +24,7 @@ std::vector<compare::Leaf> geometricLadder(std::vector<double> temperatures, int
     for (double t : temperatures)
         for (int s = 0; s < seeds; ++s)
             leaves.push_back({"leaf" + std::to_string(leaves.size()), t, lawEnergy(t) + (s - 0.5 * (seeds - 1)) * 1e-7,
-                              true});
+                              true, "minimum"});
     return leaves;
 }
 

@@ -90,7 +90,7 @@ TEST(StationaryPoint, StallsAtAMinimumOfTheGradientNormThatIsNoStationaryPoint)
     x << 0.7, 0.3;
     const auto r = findStationaryPoint(x, DenseLandscape(noStationaryPoint), toyParams(), 2);
     // Every accepted step lowers |∇E|², whose only minimum is the origin with |∇E| = 1.
-    EXPECT_NE(r.end, SearchEnd::Converged);
+    EXPECT_EQ(r.end, SearchEnd::Stalled);
     EXPECT_GT(r.maxForce, 0.999);
     EXPECT_LT(r.maxForce, r.startMaxForce);
     // It ends at the quasi-stationary point itself, having taken the stiff mode's Newton steps.

@@ -158,14 +158,25 @@ EndState classifyEndState(const contact::Hertz& hertz, const ParticleSystem& par
     const Index negative = (eigenOfH.eigenvalues().array() < negativeThreshold).count();
     jammedModel(at, x, l, eigenOfH, params, out);
 
-    minimize::StationaryPointParams search;
-    search.forceTolerance = params.forceTolerance * out.meanContactForce;
-    search.maxDisplacement = 0.1 * particles.radius.minCoeff();
-    search.zeroModeTolerance = params.zeroModeTolerance;
-    search.maxIterations = params.newtonIterations;
-    if (out.contacts > 0) {
+    // Newton descends |∇E|² monotonically, so from a local minimum of E_J (≡ of |∇E|²) it cannot
+    // move: it is run only where it can tell something (each iteration costs a dense
+    // eigendecomposition, ~1 s for N = 200).
+    const bool balanced = out.contacts == 0 || out.maxForce < params.forceTolerance * out.meanContactForce;
+    const bool quasiStationary = !balanced && out.jammedNegativeModes == 0 && out.jammedMinimumFraction >= 0.5;
+    out.newtonAttempted = !balanced && !quasiStationary && out.contacts > 0;
+    if (out.newtonAttempted) {
+        minimize::StationaryPointParams search;
+        search.forceTolerance = params.forceTolerance * out.meanContactForce;
+        search.maxDisplacement = 0.1 * particles.radius.minCoeff();
+        search.zeroModeTolerance = params.zeroModeTolerance;
+        search.maxIterations = params.newtonIterations;
         Eigen::VectorXd y = x;
         out.nearest = minimize::findStationaryPoint(y, hertzDenseLandscape(hertz, particles, box, params.skin), search);
+    } else {
+        out.nearest.end = balanced ? minimize::SearchEnd::Converged : minimize::SearchEnd::Stalled;
+        out.nearest.startEnergy = out.nearest.energy = out.energy;
+        out.nearest.startMaxForce = out.nearest.maxForce = out.maxForce;
+        out.nearest.spectrum = out.spectrum;
     }
 
     ParticleSystem quenched = particles;
@@ -181,10 +192,9 @@ EndState classifyEndState(const contact::Hertz& hertz, const ParticleSystem& par
     }
     out.inherentIsMinimum = out.inherent.converged && out.inherentNegativeModes == 0;
 
-    const bool balanced = out.contacts == 0 || out.maxForce < params.forceTolerance * out.meanContactForce;
     if (balanced)
         out.kind = negative == 0 ? EndStateKind::Minimum : EndStateKind::Saddle;
-    else if (out.jammedNegativeModes == 0 && out.jammedMinimumFraction >= 0.5)
+    else if (quasiStationary)
         out.kind = EndStateKind::QuasiStationary;
     else if (out.nearest.converged() && out.nearest.maxDisplacement < params.nearDistance * particles.radius.minCoeff())
         out.kind = EndStateKind::NearStationary;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace core::minimize {
 
@@ -60,9 +61,19 @@ StationaryPoint findStationaryPoint(Eigen::VectorXd& x, const DenseLandscape& la
     // iterations, doubled (up to maxDisplacement) after an accepted step that it cut.
     double radius = params.maxDisplacement;
     const double smallestRadius = std::ldexp(params.maxDisplacement, -params.maxHalvings);
+    std::vector<double> meritHistory;
     for (out.iterations = 0; out.iterations < params.maxIterations; ++out.iterations) {
         if (maxBlockNorm(g, dimension) < params.forceTolerance) {
             out.end = SearchEnd::Converged;
+            break;
+        }
+        // Creeping is stalling: near a quasi-stationary point every accepted step is cut to a
+        // tiny radius by the soft mode, and |g|² barely moves.
+        meritHistory.push_back(g.squaredNorm());
+        const std::size_t window = static_cast<std::size_t>(params.stallWindow);
+        if (meritHistory.size() > window &&
+            meritHistory.back() > (1.0 - params.stallDecrease) * meritHistory[meritHistory.size() - 1 - window]) {
+            out.end = SearchEnd::Stalled;
             break;
         }
         eigen.compute(h);

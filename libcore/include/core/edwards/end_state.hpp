@@ -39,7 +39,7 @@ struct EndStateParams {
     double nearDistance = 0.1;       ///< near-stationary: the Newton end point within this·R_min per particle
     double skin = 5e-6;              ///< neighbour-list skin [m]
     double jammedCoefficient = 1.0;  ///< c_J [m/N] of E_J
-    Index newtonIterations = 60;     ///< cap of the Newton search (each iteration is one dense eigendecomposition)
+    Index newtonIterations = 40;     ///< cap of the Newton search (each iteration is one dense eigendecomposition)
 };
 
 struct EndState {
@@ -62,7 +62,9 @@ struct EndState {
     /// H_J ≥ 0: a local minimum of E_J that keeps its residual forces.
     double jammedMinimumFraction = 0.0;
     Index jammedNegativeModes = 0; ///< eigenvalues of H_J below −negativeTolerance·max|λ(H_J)|
-    // The stationary point Newton–Raphson reaches from the state (any index).
+    // The stationary point Newton–Raphson reaches from the state (any index). Not attempted at a
+    // stationary or quasi-stationary state (it would not move): `nearest` is then the state itself.
+    bool newtonAttempted = false;
     minimize::StationaryPoint nearest;
     // The inherent structure: the minimum of E a FIRE quench reaches.
     minimize::InherentStructure inherent;
@@ -74,7 +76,7 @@ struct EndState {
 
 /// Classifies the state of `particles` (positions; velocities ignored) on E of frictionless Hertz
 /// spheres in `box`. Cost for N = 200: a few dense 600×600 eigendecompositions (~0.1 s each) plus
-/// the Newton iterations. Order of the tests:
+/// the Newton iterations (only where neither 1 nor 2 holds). Order of the tests:
 ///  1. force balance at the state → Minimum or Saddle by the index;
 ///  2. else H_J ≥ 0 and jammedMinimumFraction ≥ ½ → QuasiStationary;
 ///  3. else Newton converged within nearDistance → NearStationary;

@@ -32,6 +32,8 @@ struct StationaryPointParams {
     double zeroModeTolerance = 1e-10; ///< |λ| ≤ this·max|λ| is a zero mode (translations, rattlers): not stepped along
     Index maxIterations = 200;
     int maxHalvings = 40;          ///< the search counts as stalled once the trust radius has halved this often
+    Index stallWindow = 10;        ///< ... or once |∇E|² has fallen by less than stallDecrease over this many iterations
+    double stallDecrease = 0.01;
 };
 
 /// The spectrum of a symmetric Hessian split as the classification needs it.
@@ -49,7 +51,8 @@ HessianSpectrum splitSpectrum(const Eigen::VectorXd& lambda, double zeroModeTole
 
 enum class SearchEnd {
     Converged, ///< max force below the tolerance: a stationary point of E
-    Stalled,   ///< no step along −H⁺g lowers |∇E|²: near a local minimum of |∇E|² with ∇E ≠ 0
+    Stalled,   ///< no step along −H⁺g lowers |∇E|² (or only by < 1% in 10 iterations): near a local
+               ///< minimum of |∇E|² with ∇E ≠ 0
     MaxIterations,
 };
 
