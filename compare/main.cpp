@@ -5,6 +5,7 @@
 #include "report.hpp"
 
 #include "core/types.hpp"
+#include "core/version.hpp"
 
 #include <filesystem>
 #include <iomanip>
@@ -138,9 +139,9 @@ int main(int argc, char** argv)
                 own.targetStrain = context.targetStrain;
                 own.targetSeeds = context.targetSeeds;
                 fs::create_directories(tmp / context.controlDirectory);
-                compare::writeReport(*control, (tmp / context.controlDirectory).string(), GRANTHERM_CODE_VERSION, own);
+                compare::writeReport(*control, (tmp / context.controlDirectory).string(), core::codeVersion(), own);
             }
-            compare::writeReport(c, tmp.string(), GRANTHERM_CODE_VERSION, context);
+            compare::writeReport(c, tmp.string(), core::codeVersion(), context);
             fs::remove_all(out);
             fs::rename(tmp, out);
         } catch (...) {

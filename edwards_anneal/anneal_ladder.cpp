@@ -16,13 +16,14 @@ int main(int argc, char** argv)
     if (argc < 2) {
         std::cerr << "usage: anneal_ladder FILE.h5 [FILE.h5 ...]\n"
                      "  per T*: leaves, mean E_final/(N unit) and E_inherent/(N unit), each +- the standard error over\n"
-                     "  the leaves, minima, max E_J/E, the smallest T_aux/unit below which a leaf's E stays within 1e-3\n";
+                     "  the leaves, minima, quasi-stationary end states, max E_J/E, the smallest T_aux/unit below which a leaf's E stays within 1e-3\n";
         return 2;
     }
     struct Group {
         std::vector<double> energy;
         std::vector<double> inherent;
         int minima = 0;
+        int quasiStationary = 0;
         double worstJammed = 0.0;
         double settled = 0.0; // the smallest T_aux at which a leaf's E settled to 1e-3 [unit]
     };
@@ -42,6 +43,7 @@ int main(int argc, char** argv)
                 g.energy.push_back(value("E_final") / (n * unit));
                 g.inherent.push_back(value("E_inherent") / (n * unit));
                 g.minima += value("is_minimum") > 0.5 ? 1 : 0;
+                g.quasiStationary += value("is_quasi_stationary") > 0.5 ? 1 : 0;
                 if (f.hasObject(r + "T_aux_settled"))
                     g.settled = g.energy.size() == 1 ? value("T_aux_settled") / unit : std::min(g.settled, value("T_aux_settled") / unit);
                 g.worstJammed = std::max(g.worstJammed, value("E_jammed_final") / value("E_final"));
@@ -59,13 +61,13 @@ int main(int argc, char** argv)
         for (double e : v) q += (e - m) * (e - m);
         return std::pair{m, v.size() > 1 ? std::sqrt(q / (k - 1.0) / k) : NAN};
     };
-    std::cout << "# T*/unit  leaves  E_final/(N unit)  std_err  E_inherent/(N unit)  std_err  minima  max(E_J/E)  T_aux_settled/unit\n";
+    std::cout << "# T*/unit  leaves  E_final/(N unit)  std_err  E_inherent/(N unit)  std_err  minima  quasi-stationary  max(E_J/E)  T_aux_settled/unit\n";
     for (const auto& [t, g] : groups) {
         const auto [m, se] = meanAndError(g.energy);
         const auto [mi, sei] = meanAndError(g.inherent);
         std::cout << std::setprecision(4) << t << "  " << g.energy.size() << "  " << std::setprecision(8) << m << "  "
                   << std::setprecision(3) << se << "  " << std::setprecision(8) << mi << "  " << std::setprecision(3) << sei << "  "
-                  << g.minima << "/" << g.energy.size() << "  " << g.worstJammed << "  " << g.settled << "\n";
+                  << g.minima << "/" << g.energy.size() << "  " << g.quasiStationary << "/" << g.energy.size() << "  " << g.worstJammed << "  " << g.settled << "\n";
     }
     return 0;
 }

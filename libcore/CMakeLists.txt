@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(core STATIC
   src/types.cpp
+  src/version.cpp
   src/box.cpp
   src/particle_system.cpp
   src/probe_force.cpp
@@ -40,7 +41,10 @@ target_link_libraries(core PUBLIC Eigen3::Eigen PRIVATE GSL::gsl HDF5::HDF5)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(core PUBLIC OpenMP::OpenMP_CXX)
 endif()
-target_compile_definitions(core PUBLIC GRANTHERM_CODE_VERSION="${GRANTHERM_CODE_VERSION}"
+# The version reaches one file only: with it PUBLIC, every configure (new sources, a new commit)
+# recompiled the whole project.
+set_source_files_properties(src/version.cpp PROPERTIES COMPILE_DEFINITIONS "GRANTHERM_CODE_VERSION=\"${GRANTHERM_CODE_VERSION}\"")
+target_compile_definitions(core PUBLIC
   # Eigen's SSE packets on 3-vectors cost shuffles on every operation of the pair loop; scalar
   # code is 1.5x faster there (bench/run). Results stay IEEE-exact either way.
   EIGEN_DONT_VECTORIZE)

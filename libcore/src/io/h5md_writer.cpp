@@ -2,6 +2,8 @@
 /// H5mdWriter: H5MD 1.1 metadata, particle elements, Lees–Edwards conventions and snapshots.
 #include "core/io/h5md_writer.hpp"
 
+#include "core/version.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -126,7 +128,7 @@ H5mdWriter::H5mdWriter(H5File& file, const ParticleSystem& particles,
     file.setAttribute("/h5md/author", "name", authorName(metadata));
     file.setAttribute("/h5md/creator", "name", "grantherm");
     const std::string codeVersion =
-        metadata.codeVersion.empty() ? std::string(GRANTHERM_CODE_VERSION) : metadata.codeVersion;
+        metadata.codeVersion.empty() ? std::string(core::codeVersion()) : metadata.codeVersion;
     file.setAttribute("/h5md/creator", "version", codeVersion);
     file.setAttribute("/h5md/modules/units", "version", std::vector<std::int64_t>{1, 0});
     file.setAttribute("/h5md/modules/units", "system", "SI");

@@ -19,7 +19,7 @@ namespace core::io {
 /// What a run records about itself (style §3.9): written once to the root, /h5md and /parameters.
 struct RunMetadata {
     std::string program;     ///< executable name, e.g. "shear_md"
-    std::string codeVersion; ///< semver+git; "" → the build's GRANTHERM_CODE_VERSION
+    std::string codeVersion; ///< semver+git; "" → core::codeVersion()
     std::uint64_t seed = 0;  ///< run seed of every RandomStream
     int schemaVersion = 0;   ///< version of this layout; readers refuse versions they don't know
     /// Fully resolved options as key = value text, e.g. {"shear.rate", "1000"}.

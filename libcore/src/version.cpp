@@ -1,0 +1,9 @@
+// SPDX-License-Identifier: MIT
+/// The code version (GRANTHERM_CODE_VERSION is defined for this file alone, see libcore/CMakeLists.txt).
+#include "core/version.hpp"
+
+namespace core {
+
+const char* codeVersion() { return GRANTHERM_CODE_VERSION; }
+
+} // namespace core
