@@ -7,6 +7,7 @@ add_library(compare_lib STATIC
   ergodicity_test.cpp
   inputs.cpp
   comparison.cpp
+  convergence.cpp
   report.cpp
 )
 target_include_directories(compare_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,11 +2,14 @@
 /// Reading shear_md and edwards_anneal outputs for compare, with clear errors for wrong inputs.
 #include "inputs.hpp"
 
+#include "core/edwards/schedule.hpp"
 #include "core/io/h5_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace compare {
@@ -74,6 +77,39 @@ void readIdentity(const core::io::H5File& f, const std::string& path, const std:
     in.phi = size.phi;
 }
 
+// The trunk of every leaf and the cost of the ladder, from the schedule the file was run with: a
+// leaf's trunk is the root of its tree (a child starts from its parent's end state, so the leaves
+// below one root share its trajectory and are not independent).
+void readTrunks(const core::io::H5File& f, const std::string& path, AnnealInput& a)
+{
+    a.leafTrunk.clear();
+    if (!f.hasObject("/parameters/schedule")) {
+        for (const Leaf& l : a.leaves) a.leafTrunk.push_back(path + ":" + l.name);
+        a.trunks = static_cast<core::Index>(a.leaves.size());
+        return;
+    }
+    const core::edwards::AnnealingSchedule schedule = core::edwards::parseSchedule(f.readString("/parameters/schedule"), path);
+    std::map<std::string, std::string> parent;
+    double ramped = 0.0, total = 0.0;
+    for (const core::edwards::PathSpec& p : schedule.paths) {
+        parent[p.name] = p.parent;
+        for (const core::edwards::Segment& s : p.segments) {
+            total += static_cast<double>(s.steps);
+            if (s.tStarStart != s.tStarEnd || s.tAuxStart != s.tAuxEnd) ramped += static_cast<double>(s.steps);
+        }
+    }
+    std::set<std::string> roots;
+    for (const Leaf& l : a.leaves) {
+        std::string root = l.name;
+        while (parent.count(root) && !parent[root].empty()) root = parent[root];
+        roots.insert(root);
+        a.leafTrunk.push_back(path + ":" + root);
+    }
+    a.trunks = static_cast<core::Index>(roots.size());
+    a.annealingSteps = ramped;
+    a.totalSteps = total;
+}
+
 } // namespace
 
 const char* nameOf(EnergyKind kind) { return kind == EnergyKind::Inherent ? "inherent" : "elastic"; }
@@ -136,6 +172,7 @@ AnnealInput readAnneal(const std::string& path, EnergyKind kind)
                             scalar(f, path, group + "/is_minimum") > 0.5});
     }
     if (a.leaves.empty()) throw core::InputError(path + ": missing result: no leaf path under /results/paths");
+    readTrunks(f, path, a);
     for (const std::string& name : f.childNames("/paths")) {
         const std::string group = "/paths/" + name;
         if (!f.hasObject(group + "/E/value") || !f.hasObject(group + "/T_aux/value")) continue;

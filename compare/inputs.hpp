@@ -7,6 +7,7 @@
 
 #include "core/types.hpp"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,12 @@ struct AnnealInput {
     double phi = 0.0;               ///< volume fraction of the prepared packing [1]
     double temperatureUnit = 0.0;   ///< the schedule's temperature unit [J]
     std::vector<Leaf> leaves;       ///< every path with attribute leaf = 1
+    /// per leaf: its trunk, "<file>:<root path>" (the root of its tree in /parameters/schedule:
+    /// leaves branching off one trunk share its trajectory); "<file>:<leaf>" without a schedule
+    std::vector<std::string> leafTrunk;
+    core::Index trunks = 0;            ///< root paths of the schedule that have a leaf below them
+    double annealingSteps = std::numeric_limits<double>::quiet_NaN(); ///< steps of segments that ramp T* or T_aux
+    double totalSteps = std::numeric_limits<double>::quiet_NaN();     ///< steps of all segments
     std::vector<AnnealPath> paths;  ///< every path (leaves and branches) with its E series
 };
 

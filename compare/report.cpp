@@ -2,6 +2,8 @@
 /// The report of the ergodicity test: JSON summary, Markdown/HTML text, gnuplot figures.
 #include "report.hpp"
 
+#include "convergence.hpp"
+
 #include "core/types.hpp"
 
 #include <algorithm>
@@ -53,36 +55,6 @@ std::string withError(double x, double e)
     std::ostringstream s;
     s << std::setprecision(4) << x << " ± " << std::setprecision(2) << e;
     return s.str();
-}
-
-/// The convergence of E_final(T*) in annealing length: per common T* the shift (this − shorter)
-/// over the combined standard error, and Stouffer's combination Σz/√n of those shifts, which sees a
-/// systematic drift that no single T* resolves. Converged when |Σz/√n| is below the two-sided
-/// critical z of the verdict's confidence.
-struct LengthConvergence {
-    std::vector<double> tStar, shift;   ///< per common T*: T* [J], shift/SE [1]
-    double combined = std::numeric_limits<double>::quiet_NaN(); ///< Σz/√n [1]
-    bool converged = false;
-};
-
-LengthConvergence lengthConvergence(const Comparison& c, const Comparison& shorter)
-{
-    LengthConvergence out;
-    double sum = 0.0;
-    for (const LadderPoint& p : c.ladder)
-        for (const LadderPoint& q : shorter.ladder)
-            if (std::abs(q.tStar - p.tStar) <= 1e-6 * p.tStar) {
-                const double z = (p.energyMean - q.energyMean) / std::hypot(p.energyError, q.energyError);
-                if (!std::isfinite(z)) continue;
-                out.tStar.push_back(p.tStar);
-                out.shift.push_back(z);
-                sum += z;
-            }
-    if (!out.shift.empty()) {
-        out.combined = sum / std::sqrt(static_cast<double>(out.shift.size()));
-        out.converged = std::abs(out.combined) <= c.verdict.zCritical;
-    }
-    return out;
 }
 
 /// The errors of a longer study, from the error-against-run-time scaling: statistical errors fall
@@ -232,6 +204,120 @@ std::string verdictSentence(const Comparison& c)
     return r.str();
 }
 
+/// The convergence section: per T* the ladder against the cheaper protocol and against heating,
+/// the global statistic, the per-T* rule's false-alarm rate against the number of T*, the verdict.
+std::string convergenceText(const ConvergenceAssessment& a, const std::string& leafEnergy, double confidence, bool html)
+{
+    const auto paragraph = [&](const std::string& text) { return html ? "<p>" + text + "</p>\n" : text + "\n\n"; };
+    const auto bold = [&](const std::string& text) { return html ? "<b>" + text + "</b>" : "**" + text + "**"; };
+    const auto difference = [](const TemperatureShift& s) {
+        return withError(s.difference, s.standardError) + " (z = " + show(s.z, 3) + ")";
+    };
+    const auto pass = [](const TemperatureShift& s) { return s.testable ? (s.within ? "pass" : "FAIL") : "untested"; };
+    std::ostringstream r;
+    std::vector<std::string> header{"T* [J]", leafEnergy + ", this ladder [J] (trunks)"};
+    if (a.cheaper) {
+        header.push_back("cheaper protocol [J] (trunks)");
+        header.push_back("this − cheaper [J]");
+        header.push_back("within 2σ");
+    }
+    if (a.heating) {
+        header.push_back("heating [J] (trunks)");
+        header.push_back("cooling − heating [J]");
+        header.push_back("within 2σ");
+    }
+    Table t(header);
+    const auto side = [](double mean, double error, Index trunks) { return withError(mean, error) + " (" + std::to_string(trunks) + ")"; };
+    for (std::size_t j = 0; j < a.temperature.size(); ++j) {
+        const ProtocolTest& any = a.cheaper ? *a.cheaper : *a.heating;
+        const TemperatureShift& self = any.shifts[j];
+        std::vector<std::string> row{show(a.temperature[j]), side(self.meanA, self.errorA, self.trunksA)};
+        for (const auto* test : {a.cheaper ? &*a.cheaper : nullptr, a.heating ? &*a.heating : nullptr}) {
+            if (!test) continue;
+            const TemperatureShift& s = test->shifts[j];
+            row.push_back(side(s.meanB, s.errorB, s.trunksB));
+            row.push_back(difference(s));
+            row.push_back(pass(s));
+        }
+        t.add(row);
+    }
+    r << t.text(html);
+    std::ostringstream m;
+    m << "Errors from the scatter of independent trunks (seeds): the T* of one trunk share its trajectory and are correlated, so "
+         "the global statistic's null distribution comes from "
+      << (a.cheaper ? a.cheaper->replicas : a.heating->replicas)
+      << " permutations of whole trunks between the two protocols (each keeps all its T*): the min-p combination of max|z| (a shift "
+         "at one T*) and |Σz| (a drift of one sign), false-alarm rate "
+      << show(100.0 * (1.0 - confidence), 3)
+      << "% (exact when the trunks of both protocols are exchangeable; at 4 + 4 trunks the 35 distinct splits make it 1/35 = 2.9%).";
+    r << paragraph(m.str());
+    Table g({"test", "max|z|", "p", "Σz", "p", "global p", "Σz/√n (old, assumes independent T*)"});
+    const auto global = [&](const std::string& name, const ProtocolTest& p) {
+        g.add({name, show(p.maxAbsZ, 3), show(p.maxAbsZPValue, 3), show(p.sumZ, 3), show(p.sumZPValue, 3),
+               show(p.pValue, 3) + (p.globalPass ? " (pass)" : " (FAIL)"), show(p.stoufferZ, 3)});
+    };
+    if (a.cheaper) global("this vs cheaper", *a.cheaper);
+    if (a.heating) global("cooling vs heating", *a.heating);
+    r << g.text(html);
+    const ProtocolTest& f = a.cheaper ? *a.cheaper : *a.heating;
+    if (!f.ruleFalseAlarm.empty()) {
+        Table fa({"T* tested", "false alarm of \"within 2σ at every T*\" (resampled)", "if the T* were independent"});
+        for (std::size_t k = 0; k < f.ruleFalseAlarm.size(); ++k)
+            fa.add({std::to_string(k + 1), show(100.0 * f.ruleFalseAlarm[k], 3) + "%", show(100.0 * f.ruleFalseAlarmIfIndependent[k], 3) + "%"});
+        r << paragraph("How often the per-T* rule fails with no difference at all, against the number of T* it is applied to (the first "
+                       "k of the ladder; from the same permutations, "
+                       + std::string(a.cheaper ? "this vs cheaper" : "cooling vs heating") +
+                       "): with few trunks a single z has heavier tails than a normal one, and each added T* adds a chance to fail.");
+        r << fa.text(html);
+    }
+    std::ostringstream v;
+    v << "Rule (issue 12): " << leafEnergy << "(T*) counts as converged only when two protocols that differ ≥ 4× in annealing cost agree "
+         "within 2σ at every T*, and heating agrees with cooling; here also the global statistic must pass. Annealing cost "
+         "(MD steps of the segments that ramp T* or T_aux, per trunk) of this ladder over the cheaper one: "
+      << show(a.costRatio, 3) << "× (" << show(a.totalCostRatio, 3) << "× in all MD steps, holds included). "
+      << (a.heating ? "" : "Hysteresis not tested (no --anneal-heating). ") << "Verdict: " << bold(nameOf(a.verdict.outcome)) << ": "
+      << a.verdict.reason << ".";
+    r << paragraph(v.str());
+    return r.str();
+}
+
+/// The convergence check in summary.json.
+void writeConvergenceJson(std::ostream& j, const ConvergenceAssessment& a)
+{
+    const auto test = [&](const char* name, const std::optional<ProtocolTest>& t) {
+        j << "    " << quoted(name) << ": ";
+        if (!t) {
+            j << "null";
+            return;
+        }
+        j << "{\"max_abs_z\": " << number(t->maxAbsZ) << ", \"max_abs_z_p\": " << number(t->maxAbsZPValue) << ", \"sum_z\": "
+          << number(t->sumZ) << ", \"sum_z_p\": " << number(t->sumZPValue) << ", \"p_value\": " << number(t->pValue)
+          << ", \"global_pass\": " << (t->globalPass ? "true" : "false") << ", \"all_within\": " << (t->allWithin ? "true" : "false")
+          << ", \"stouffer_z\": " << number(t->stoufferZ) << ", \"replicas\": " << t->replicas << ", \"tolerance_sigma\": "
+          << number(t->settings.tolerance) << ", \"significance\": " << number(t->settings.significance) << ", \"rule_false_alarm\": [";
+        for (std::size_t k = 0; k < t->ruleFalseAlarm.size(); ++k) j << (k ? ", " : "") << number(t->ruleFalseAlarm[k]);
+        j << "], \"rule_false_alarm_if_independent\": [";
+        for (std::size_t k = 0; k < t->ruleFalseAlarmIfIndependent.size(); ++k) j << (k ? ", " : "") << number(t->ruleFalseAlarmIfIndependent[k]);
+        j << "], \"points\": [";
+        for (std::size_t k = 0; k < t->shifts.size(); ++k) {
+            const TemperatureShift& s = t->shifts[k];
+            j << (k ? ", " : "") << "{\"T_star\": " << number(s.temperature) << ", \"mean_a\": " << number(s.meanA) << ", \"err_a\": "
+              << number(s.errorA) << ", \"trunks_a\": " << s.trunksA << ", \"mean_b\": " << number(s.meanB) << ", \"err_b\": "
+              << number(s.errorB) << ", \"trunks_b\": " << s.trunksB << ", \"difference\": " << number(s.difference)
+              << ", \"difference_err\": " << number(s.standardError) << ", \"z\": " << number(s.z) << ", \"within\": "
+              << (s.within ? "true" : "false") << "}";
+        }
+        j << "]}";
+    };
+    j << "  \"convergence\": {\n    \"verdict\": " << quoted(nameOf(a.verdict.outcome)) << ",\n    \"reason\": " << quoted(a.verdict.reason)
+      << ",\n    \"cost_ratio\": " << number(a.costRatio) << ",\n    \"total_cost_ratio\": " << number(a.totalCostRatio)
+      << ",\n    \"hysteresis\": " << quoted(a.heating ? "tested" : "not tested") << ",\n";
+    test("cheaper", a.cheaper);
+    j << ",\n";
+    test("heating", a.heating);
+    j << "\n  },\n";
+}
+
 void writeSummary(const Comparison& c, const std::string& dir, const std::string& codeVersion, const ReportContext& ctx)
 {
     std::ofstream j = openOut(dir + "/summary.json");
@@ -291,12 +377,11 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
     }
     if (ctx.shorter) {
         const Comparison& k = *ctx.shorter;
-        const LengthConvergence lc = lengthConvergence(c, k);
-        j << "  \"shorter_anneal\": {\"combined_z\": " << number(lc.combined) << ", \"converged\": " << (lc.converged ? "true" : "false")
-          << ", \"X_E\": " << number(k.compactivity.value) << ", \"X_E_err\": " << number(k.compactivity.standardError)
+        j << "  \"shorter_anneal\": {\"X_E\": " << number(k.compactivity.value) << ", \"X_E_err\": " << number(k.compactivity.standardError)
           << ", \"ratio\": " << number(k.ratio.value) << ", \"verdict\": " << quoted(k.verdict.outcome)
           << ", \"shear_energy_position\": " << quoted(k.shearEnergyPosition) << "},\n";
     }
+    if (ctx.convergence) writeConvergenceJson(j, *ctx.convergence);
     const Extrapolation e = extrapolate(c, ctx);
     if (e.available)
         j << "  \"extrapolated\": {\"shear_strain\": " << number(ctx.targetStrain) << ", \"shear_time\": " << number(e.targetTime)
@@ -342,11 +427,13 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         std::ostringstream v;
         v << "Verdict: " << bold(c.verdict.outcome) << " at " << 100.0 * c.verdict.confidence << "% confidence. "
           << verdictSentence(c) << ". Both sides are compared on " << energy << ".";
-        if (ctx.shorter) {
-            const LengthConvergence lc = lengthConvergence(c, *ctx.shorter);
-            if (!lc.converged && std::isfinite(lc.combined))
-                v << " " << bold("But E_final(T*) is not converged in annealing length") << " (the shorter ladder differs by a combined z = "
-                  << show(lc.combined, 3) << "; see below): the verdict is that of this annealing protocol.";
+        if (ctx.convergence) {
+            const ConvergenceVerdict& cv = ctx.convergence->verdict;
+            if (cv.outcome == ConvergenceOutcome::NotConverged)
+                v << " " << bold("But " + leafEnergy + "(T*) is not converged") << " (it " << cv.reason
+                  << "; see below): the verdict is that of this annealing protocol.";
+            else
+                v << " Convergence of " << leafEnergy << "(T*): " << nameOf(cv.outcome) << " (" << cv.reason << "; see below).";
         }
         r << paragraph(v.str());
     }
@@ -386,32 +473,17 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
           << ".";
         r << paragraph(m.str());
     }
+    if (ctx.shorter || ctx.convergence) r << heading("Convergence in annealing length and hysteresis");
     if (ctx.shorter) {
         const Comparison& k = *ctx.shorter;
-        r << heading("Convergence in annealing length");
         Table t({"ladder", "X_E [J]", "X_E/T_eff", "⟨E⟩_shear against the ladder", "verdict"});
         t.add({"this one", withError(c.compactivity.value, c.compactivity.standardError), withError(c.ratio.value, c.ratio.standardError),
                c.shearEnergyPosition, c.verdict.outcome});
         t.add({"annealed for a shorter time", withError(k.compactivity.value, k.compactivity.standardError),
                withError(k.ratio.value, k.ratio.standardError), k.shearEnergyPosition, k.verdict.outcome});
         r << t.text(html);
-        const LengthConvergence lc = lengthConvergence(c, k);
-        Table e({"T* [J]", leafEnergy + ", this ladder [J]", leafEnergy + ", shorter [J]", "shift / combined SE"});
-        for (const LadderPoint& p : c.ladder)
-            for (const LadderPoint& q : k.ladder)
-                if (std::abs(q.tStar - p.tStar) <= 1e-6 * p.tStar)
-                    e.add({show(p.tStar), withError(p.energyMean, p.energyError), withError(q.energyMean, q.energyError),
-                           show((p.energyMean - q.energyMean) / std::hypot(p.energyError, q.energyError), 2)});
-        r << e.text(html);
-        std::ostringstream m;
-        m << "Combined over the " << lc.shift.size() << " common T* (Σz/√n, which sees a drift that no single T* resolves; the T* of "
-             "one seed share a trunk in a cooling ladder, so the z are positively correlated and this overstates the significance "
-             "somewhat): z = "
-          << show(lc.combined, 3) << ", so E_final(T*) is " << bold(lc.converged ? "converged" : "not converged")
-          << " in annealing length at " << 100.0 * c.settings.confidence << "% confidence"
-          << (lc.converged ? "." : ": it still depends on the annealing protocol, and X_E with it; a longer ladder is needed.");
-        r << paragraph(m.str());
     }
+    if (ctx.convergence) r << convergenceText(*ctx.convergence, leafEnergy, c.settings.confidence, html);
     if (ctx.control || !ctx.controlNote.empty()) {
         const bool controlInherent = ctx.control && ctx.control->shear.front().energyName == "inherent_energy";
         r << heading(std::string("Control: the same test on ") + (ctx.control ? (controlInherent ? "inherent structures" : "E as sampled") : "the other energy"));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "comparison.hpp"
+#include "convergence.hpp"
 
 #include <string>
 
@@ -15,6 +16,7 @@ struct ReportContext {
     std::string controlDirectory;        ///< its full report, relative to `dir`
     std::string controlNote;             ///< why there is no control, when there is none
     const Comparison* shorter = nullptr; ///< the same ladder annealed for a shorter time (null: none given)
+    const ConvergenceAssessment* convergence = nullptr; ///< against the shorter ladder and heating (null: neither given)
     double targetStrain = 0.0;           ///< extrapolate the errors to a shear run of this strain (0: no extrapolation)
     Index targetSeeds = 0;               ///< ... and to this many seeds per T* (0: as now)
 };

@@ -27,6 +27,7 @@ add_executable(unit_tests
   unit/energy_distribution_test.cpp
   unit/compactivity_test.cpp
   unit/ergodicity_test_test.cpp
+  unit/convergence_test.cpp
   unit/inherent_structure_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
