@@ -132,8 +132,9 @@ std::string listTemperatures(const ProtocolTest& t, bool failing)
 //   permutation p-value with the +1 has P(p ≤ α) ≤ α). With unequal spreads in the two protocols
 //   it is only asymptotically valid (studentised statistics: Janssen 1997, Chung & Romano 2013).
 //   The bootstrap (each protocol resampled from its own centred trunks) keeps unequal spreads but
-//   is only asymptotic: with 4 trunks per protocol it over-rejects (measured in
-//   tests/unit/convergence_test.cpp), which is why it is not the default.
+//   is only asymptotic: with 4 trunks per protocol its studentised replicas have too heavy a tail
+//   and it rejects at 1.4% instead of 5% (tests/unit/convergence_test.cpp), losing power; that is
+//   why it is not the default.
 ProtocolTest testProtocols(std::span<const double> temperature, const TrunkTable& a, const TrunkTable& b,
                            const ProtocolTestSettings& settings)
 {
@@ -182,6 +183,11 @@ ProtocolTest testProtocols(std::span<const double> temperature, const TrunkTable
     for (double z : observedZ) sum += z;
     out.sumZ = sum;
     out.stoufferZ = tested.empty() ? std::nan("") : sum / std::sqrt(static_cast<double>(tested.size()));
+    if (settings.resampling == Resampling::Permutation) {
+        const double n = static_cast<double>(a.values.size() + b.values.size()), k = static_cast<double>(a.values.size());
+        out.distinctSplits = std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0));
+        out.distinctSplits = std::round(out.distinctSplits) / (a.values.size() == b.values.size() ? 2.0 : 1.0);
+    }
     if (tested.empty() || settings.replicas < 1) return out;
 
     // The null: replicas of both protocols from whole trunks.
@@ -267,9 +273,15 @@ ConvergenceVerdict convergenceVerdict(const ProtocolTest* cheaper, double costRa
     std::ostringstream why;
     why.precision(3);
     std::vector<std::string> differences, untested;
-    const auto check = [&](const ProtocolTest* t, const std::string& what) {
+    const auto check = [&](const ProtocolTest* t, const std::string& what, const std::string& against) {
         if (!t) return;
-        if (!t->complete) untested.push_back(what + " at " + listTemperatures(*t, false) + " (fewer than 2 trunks)");
+        if (!t->complete) untested.push_back("no comparison with " + against + " at " + listTemperatures(*t, false) + " (fewer than 2 trunks)");
+        if (t->distinctSplits * t->settings.significance < 1.0) {
+            std::ostringstream m;
+            m << "too few trunks against " << against << " for the global statistic (" << t->distinctSplits
+              << " distinct splits: p ≥ " << 1.0 / t->distinctSplits << " > " << t->settings.significance << ")";
+            untested.push_back(m.str());
+        }
         const std::string failing = listTemperatures(*t, true);
         std::ostringstream d;
         d.precision(3);
@@ -279,8 +291,8 @@ ConvergenceVerdict convergenceVerdict(const ProtocolTest* cheaper, double costRa
               << t->settings.significance << ")";
         if (!d.str().empty()) differences.push_back(d.str());
     };
-    check(cheaper, "differs from the cheaper protocol");
-    check(heating, "heating differs from cooling");
+    check(cheaper, "differs from the cheaper protocol", "the cheaper protocol");
+    check(heating, "heating differs from cooling", "heating");
     if (!differences.empty()) {
         v.outcome = ConvergenceOutcome::NotConverged;
         for (std::size_t i = 0; i < differences.size(); ++i) why << (i ? "; " : "") << differences[i];

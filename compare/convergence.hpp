@@ -72,6 +72,10 @@ struct ProtocolTest {
     std::vector<double> ruleFalseAlarm;
     /// The same from the single-T rates as if the temperatures were independent, 1 − Π(1 − p_j).
     std::vector<double> ruleFalseAlarmIfIndependent;
+    /// Distinct splits of the trunks between the protocols (permutation: C(k_a + k_b, k_a), halved
+    /// when k_a = k_b, as a split and its mirror give the same |statistics|); the smallest
+    /// attainable p-value is about 1/distinctSplits, so a global test needs distinctSplits·α ≥ 1.
+    double distinctSplits = std::numeric_limits<double>::infinity();
     std::size_t replicas = 0;
     ProtocolTestSettings settings;
 };

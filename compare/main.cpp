@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// compare: the ergodicity test X_E ≈ T_eff from shear_md and edwards_anneal outputs, as a report.
 #include "comparison.hpp"
+#include "convergence.hpp"
 #include "inputs.hpp"
 #include "report.hpp"
 
@@ -21,6 +22,7 @@ constexpr const char* kUsage =
     "                     energy series /observables/inherent_energy or elastic_energy (several: pooled)\n"
     "  --anneal FILE      edwards_anneal output of a T* ladder (several: leaves pooled)\n"
     "  --anneal-shorter FILE  the same ladder annealed for a shorter time: the report's convergence check\n"
+    "  --anneal-heating FILE  the same T* reached by heating (tools/heating_ladder.sh): the hysteresis check\n"
     "  --target-strain S  extrapolate the error bars to a shear run of strain S (the paper-length study)\n"
     "  --target-seeds K   ... and to K seeds per T* (default: as given)\n"
     "  --out DIR          report directory: summary.json, report.md, index.html, figures (PNG, SVG);\n"
@@ -56,7 +58,7 @@ double parseNumber(const std::string& key, const std::string& text)
 int main(int argc, char** argv)
 {
     namespace fs = std::filesystem;
-    std::vector<std::string> shearPaths, annealPaths, shorterPaths;
+    std::vector<std::string> shearPaths, annealPaths, shorterPaths, heatingPaths;
     compare::ReportContext context;
     std::string out;
     compare::ComparisonSettings settings;
@@ -73,6 +75,7 @@ int main(int argc, char** argv)
             if (key == "--shear") shearPaths.push_back(value);
             else if (key == "--anneal") annealPaths.push_back(value);
             else if (key == "--anneal-shorter") shorterPaths.push_back(value);
+            else if (key == "--anneal-heating") heatingPaths.push_back(value);
             else if (key == "--target-strain") context.targetStrain = parseNumber(key, value);
             else if (key == "--target-seeds") context.targetSeeds = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--out") out = value;
@@ -114,6 +117,21 @@ int main(int argc, char** argv)
             auto [s, a] = readAll(settings.energy, shorterPaths);
             shorter = compare::compareSides(std::move(s), std::move(a), settings);
             context.shorter = &*shorter;
+        }
+        // Convergence: the ladder against the cheaper one and against heating, per independent trunk.
+        std::vector<compare::AnnealInput> heating;
+        for (const auto& p : heatingPaths) heating.push_back(compare::readAnneal(p, settings.energy));
+        compare::checkSameSystem(c.shear, heating);
+        std::optional<compare::ConvergenceAssessment> convergence;
+        if (shorter || !heating.empty()) {
+            compare::ProtocolTestSettings test;
+            test.significance = 1.0 - settings.confidence;
+            test.replicas = settings.replicas;
+            test.seed = settings.seed;
+            convergence = compare::assessConvergence(c.anneal, shorter ? std::span<const compare::AnnealInput>(shorter->anneal)
+                                                                       : std::span<const compare::AnnealInput>{},
+                                                     heating, test);
+            context.convergence = &*convergence;
         }
         // The control: the same test on the other energy, when both sides carry it.
         compare::ComparisonSettings other = settings;
@@ -160,6 +178,8 @@ int main(int argc, char** argv)
         if (shorter)
             std::cout << "shorter anneal: X_E = " << shorter->compactivity.value << " +- " << shorter->compactivity.standardError
                       << " J, X_E/T_eff = " << shorter->ratio.value << " +- " << shorter->ratio.standardError << "\n";
+        if (convergence)
+            std::cout << "convergence of E(T*): " << compare::nameOf(convergence->verdict.outcome) << ": " << convergence->verdict.reason << "\n";
         std::cout << "report: " << (fs::path(out) / "index.html").string() << " (and report.md, summary.json)\n";
         return 0;
     } catch (const std::exception& e) {

@@ -249,7 +249,16 @@ std::string convergenceText(const ConvergenceAssessment& a, const std::string& l
       << " permutations of whole trunks between the two protocols (each keeps all its T*): the min-p combination of max|z| (a shift "
          "at one T*) and |Σz| (a drift of one sign), false-alarm rate "
       << show(100.0 * (1.0 - confidence), 3)
-      << "% (exact when the trunks of both protocols are exchangeable; at 4 + 4 trunks the 35 distinct splits make it 1/35 = 2.9%).";
+      << "% (at most that when the trunks of both protocols are exchangeable under no difference).";
+    const auto splits = [&](const char* name, const std::optional<ProtocolTest>& test) {
+        if (!test || !std::isfinite(test->distinctSplits)) return;
+        const double n = test->distinctSplits, alpha = test->settings.significance;
+        m << " " << name << ": " << show(n, 6) << " distinct splits of the trunks, so the smallest attainable p is about "
+          << show(1.0 / n, 3) << " and the attained false-alarm rate is " << show(100.0 * std::floor(n * alpha) / n, 3) << "%"
+          << (n * alpha < 1.0 ? " (" + bold("too few trunks: the global statistic cannot reject") + ")" : "") << ".";
+    };
+    splits("This vs cheaper", a.cheaper);
+    splits("Cooling vs heating", a.heating);
     r << paragraph(m.str());
     Table g({"test", "max|z|", "p", "Σz", "p", "global p", "Σz/√n (old, assumes independent T*)"});
     const auto global = [&](const std::string& name, const ProtocolTest& p) {

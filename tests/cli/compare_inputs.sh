@@ -4,8 +4,11 @@
 # ladder of edwards_anneal from the same packing): the report and its inherent-structure control
 # exist, their summary numbers are finite and their figures are non-empty; and every bad input (wrong kind of file, missing result, disjoint
 # systems, bad options) gives exit code 2, a message naming the problem, and no output at all.
+# The convergence check: a cooling ladder against its 4x shorter twin and its heating twin
+# (tools/cooling_ladder.sh, tools/heating_ladder.sh) reports per T* both differences and a verdict.
 #   compare_inputs.sh <shear_md> <edwards_anneal> <compare> <work-dir>
 set -u
+tools=$(cd "$(dirname "$0")/../../tools" && pwd)
 shear=$1
 anneal=$2
 compare=$3
@@ -72,9 +75,16 @@ awk -v a="$inherent" -v b="$elastic" 'BEGIN { exit !(a > 0 && a <= b) }' \
 "$compare" --shear shear.h5 --anneal anneal.h5 --anneal-shorter anneal.h5 --target-strain 1 --target-seeds 8 \
     --out report3 --blocks 4 --bootstrap 200 > compare3.log 2> compare3.err || fail "compare with the checks failed: $(cat compare3.err)"
 grep -q 'Convergence in annealing length' report3/report.md || fail "no convergence section"
-# The same ladder as its own shorter twin: every shift is 0, so the combined z is 0 and it is converged.
-grep -q '"shorter_anneal": {"combined_z": 0, "converged": true' report3/summary.json \
-    || fail "a ladder against itself is not converged with z = 0: $(grep -o '"shorter_anneal": {[^}]*' report3/summary.json)"
+# The same ladder as its own shorter twin: every shift is 0, so it agrees at every T* with p = 1; but
+# it is not 4x cheaper and there is no heating ladder, so convergence is not established.
+grep -q '"cheaper": {"max_abs_z": 0, "max_abs_z_p": 1, "sum_z": 0, "sum_z_p": 1, "p_value": 1, "global_pass": true, "all_within": true' \
+    report3/summary.json || fail "a ladder against itself does not agree with z = 0, p = 1: $(grep -o '"cheaper": {[^[]*' report3/summary.json)"
+grep -q '"verdict": "not established"' report3/summary.json || fail "a ladder against itself: convergence not 'not established'"
+grep -q '"hysteresis": "not tested"' report3/summary.json || fail "the summary does not say hysteresis was not tested"
+grep -q 'hysteresis not tested' report3/report.md || fail "the report does not say hysteresis was not tested"
+grep -q 'only 1× cheaper' report3/report.md || fail "the report does not say the twin is not cheaper"
+grep -q '^convergence of E(T\*): not established: .*hysteresis not tested' compare3.log \
+    || fail "the terminal does not state the convergence verdict: $(grep convergence compare3.log)"
 grep -q '"extrapolated": {"shear_strain": 1,' report3/summary.json || fail "no extrapolation in the summary"
 # The extrapolation is the (run time)^(-1/2) law: sigma(T_eff) at strain 1 = sigma now * sqrt(0.004/1),
 # to 2%: the run time is that of the last sample, within one of 40 sampling intervals (2.5%, so
@@ -88,6 +98,33 @@ awk -v a="$later" -v b="$now" 'BEGIN { r = a / (b * sqrt(0.004)); exit !(r > 0.9
     || fail "compare without inherent structures failed"
 [ -e report4/inherent ] && fail "a control report without inherent structures"
 grep -q 'Not computed: .*measure.inherent-every' report4/report.md || fail "the report does not say why there is no control"
+
+# A cooling ladder (3 trunks, leaves at 3 T*), its 4x shorter twin and its heating twin: every
+# T* gets both differences with errors and a pass/fail, the annealing cost ratio is 4, and the
+# terminal states the verdict. With 3 + 3 trunks the permutation has 10 distinct splits, so no p
+# falls below 0.1 and the verdict cannot be a false "not converged" from the global statistic.
+"$tools/cooling_ladder.sh" 3 200 400 400 "1e-1 1e-2 1e-3" 1e-2 1e-12 > cooling.ini
+"$tools/cooling_ladder.sh" 3 200 100 100 "1e-1 1e-2 1e-3" 1e-2 1e-12 > cooling_shorter.ini
+"$tools/heating_ladder.sh" 3 200 400 400 "1e-3 1e-2 1e-1" 1e-2 1e-12 > heating.ini
+for l in cooling cooling_shorter heating; do
+    "$anneal" --schedule $l.ini --particles.count 64 --packing.phi 0.68 --packing.from prep.h5 --out $l.h5 > $l.log \
+        || fail "anneal of $l.ini failed"
+done
+"$compare" --shear shear.h5 --anneal cooling.h5 --anneal-shorter cooling_shorter.h5 --anneal-heating heating.h5 \
+    --out report5 --blocks 4 --bootstrap 200 > compare5.log 2> compare5.err || fail "compare with a heating ladder failed: $(cat compare5.err)"
+grep -q '"hysteresis": "tested"' report5/summary.json || fail "the heating ladder is not in the summary"
+grep -qE '"verdict": "(converged|not converged|not established)",' report5/summary.json || fail "no convergence verdict"
+grep -q '"cost_ratio": 4,' report5/summary.json || fail "the annealing cost ratio is not 4: $(grep -o '"cost_ratio": [^,]*' report5/summary.json)"
+[ "$(grep -o '"trunks_a": 3' report5/summary.json | wc -l)" -eq 6 ] || fail "not 3 trunks per T* in both tests (trunks from the schedule)"
+grep -q '"heating": {"max_abs_z": [0-9.e+-]*, "max_abs_z_p": [0-9.e+-]*,' report5/summary.json || fail "no heating test in the summary"
+for h in 'this − cheaper' 'cooling − heating' 'within 2σ' 'global p' 'false alarm of'; do
+    grep -qF "$h" report5/report.md || fail "report5/report.md lacks '$h'"
+    grep -qF "$h" report5/index.html || fail "report5/index.html lacks '$h'"
+done
+[ "$(grep -cE '^\| [0-9.e+-]+ \|.*\| (pass|FAIL) \|.*\| (pass|FAIL) \|$' report5/report.md)" -eq 3 ] \
+    || fail "not 3 T* rows with both pass/fail columns in report5/report.md"
+grep -qE '^convergence of E\(T\*\): (converged|not converged|not established)' compare5.log || fail "no convergence verdict on the terminal"
+grep -q 'hysteresis not tested' report5/report.md && fail "hysteresis reported untested although a heating ladder was given"
 
 check() {  # check <name> <expected words in message> <args...>
     local name=$1 word=$2
@@ -123,6 +160,9 @@ check out-parent       "does not exist" --shear shear.h5 --anneal anneal.h5 --ou
 check bad-energy       "inherent and elastic" --shear shear.h5 --anneal anneal.h5 --out out --energy potential
 check no-inherent      "measure.inherent-every" --shear noinherent.h5 --anneal anneal.h5 --out out --energy inherent
 check bad-target       "--target-strain" --shear shear.h5 --anneal anneal.h5 --out out --target-strain -1
+check missing-heating  "nowhere.h5"     --shear shear.h5 --anneal anneal.h5 --anneal-heating nowhere.h5 --out out --blocks 4
+check heating-phi      "disjoint"       --shear shear.h5 --anneal anneal.h5 --anneal-heating other_phi.h5 --out out --blocks 4
+check heating-as-shear "wrong kind"     --shear shear.h5 --anneal anneal.h5 --anneal-heating shear.h5 --out out --blocks 4
 
 echo "compare_inputs: $passed bad inputs rejected, $failed failed"
 [ $failed -eq 0 ]

@@ -250,3 +250,78 @@ TEST(ConvergenceTest, StoufferOverRejectsCorrelatedTemperaturesWhereTheNewStatis
     EXPECT_GT(r.stouffer, 0.30);
     EXPECT_NEAR(r.global, 0.05, binomialBound(0.05));
 }
+
+// Why the permutation is the default: the bootstrap over each protocol's own centred trunks
+// (inflated by √(n/(n−1)), so its variance of the mean is the unbiased one) draws its studentised
+// z from only 4 distinct trunks per protocol; replicas that repeat a trunk have a tiny SE and a
+// huge z, so its null tail is too heavy and it rejects less often than α: measured 0.014 ± 0.005
+// at 4 + 4 trunks (the permutation: 1/35 = 0.029, the most the splits allow). Asserted below 5%.
+TEST(ConvergenceTest, BootstrapIsConservativeWithFourTrunksPerProtocol)
+{
+    Scenario s;
+    s.trunksA = s.trunksB = 4;
+    s.resampling = compare::Resampling::Bootstrap;
+    s.seed = 16;
+    const Rates r = run(s);
+    print("bootstrap, no shift, 4+4 trunks", r);
+    EXPECT_LT(r.global, 0.05);
+}
+
+// With unequal spreads (protocol b's trunks scattered 2× wider, as a shorter anneal might be) the
+// trunks are no longer exchangeable; the studentised statistics keep the permutation near α
+// (Janssen 1997): measured 0.062 (10 + 10 trunks), asserted within 3 binomial σ of 5%.
+TEST(ConvergenceTest, PermutationStaysNearTheNominalRateWithUnequalSpreads)
+{
+    Scenario s;
+    s.spreadB = 2.0;
+    s.seed = 17;
+    const Rates r = run(s);
+    print("permutation, no shift, spread 2x in b, 10+10 trunks", r);
+    EXPECT_NEAR(r.global, 0.05, binomialBound(0.05));
+}
+
+TEST(ConvergenceVerdict, TheIssuesRule)
+{
+    Rng rng = makeRng(5);
+    const TrunkTable a = trunks(rng.get(), 6, 1.0, 0.5, std::vector<double>(kTemperatures, 0.0));
+    const ProtocolTest same = compare::testProtocols(grid(), a, a, ProtocolTestSettings{});
+    std::vector<double> shifted(kTemperatures, 0.0);
+    shifted[2] = 50.0;
+    const ProtocolTest differs = compare::testProtocols(grid(), trunks(rng.get(), 6, 1.0, 0.5, shifted), a, ProtocolTestSettings{});
+    ASSERT_TRUE(same.allWithin && same.globalPass);
+    ASSERT_FALSE(differs.allWithin);
+    using compare::ConvergenceOutcome;
+    EXPECT_EQ(compare::convergenceVerdict(&same, 4.0, &same).outcome, ConvergenceOutcome::Converged);
+    const compare::ConvergenceVerdict noHeating = compare::convergenceVerdict(&same, 4.0, nullptr);
+    EXPECT_EQ(noHeating.outcome, ConvergenceOutcome::NotEstablished);
+    EXPECT_NE(noHeating.reason.find("hysteresis not tested"), std::string::npos) << noHeating.reason;
+    const compare::ConvergenceVerdict cheap = compare::convergenceVerdict(&same, 3.79, &same);
+    EXPECT_EQ(cheap.outcome, ConvergenceOutcome::NotEstablished);
+    EXPECT_NE(cheap.reason.find("≥ 4×"), std::string::npos) << cheap.reason;
+    EXPECT_EQ(compare::convergenceVerdict(&same, 4.0, &differs).outcome, ConvergenceOutcome::NotConverged);
+    // A difference found is non-convergence even when other parts were not tested.
+    const compare::ConvergenceVerdict found = compare::convergenceVerdict(&differs, 1.0, nullptr);
+    EXPECT_EQ(found.outcome, ConvergenceOutcome::NotConverged);
+    EXPECT_NE(found.reason.find("beyond 2σ at T* = 1 J"), std::string::npos) << found.reason;
+    // 3 + 3 trunks: 10 distinct splits, p ≥ 0.1: the global statistic cannot reject at 5%.
+    const TrunkTable three{{a.values[0], a.values[1], a.values[2]}};
+    const ProtocolTest few = compare::testProtocols(grid(), three, three, ProtocolTestSettings{});
+    EXPECT_EQ(few.distinctSplits, 10.0);
+    EXPECT_EQ(compare::convergenceVerdict(&few, 4.0, &few).outcome, ConvergenceOutcome::NotEstablished);
+}
+
+TEST(TrunkTable, LeavesOfOneRootShareARowAndAMissingRungIsNaN)
+{
+    compare::AnnealInput in;
+    in.path = "ladder.h5";
+    in.leaves = {{"T1_s1", 1.0, 10.0, false}, {"T2_s1", 2.0, 20.0, false}, {"T1_s2", 1.0, 11.0, false}};
+    in.leafTrunk = {"ladder.h5:hot_s1", "ladder.h5:hot_s1", "ladder.h5:hot_s2"};
+    const std::vector<double> t{1.0, 2.0};
+    const TrunkTable table = compare::trunkTable(std::span<const compare::AnnealInput>(&in, 1), t);
+    ASSERT_EQ(table.values.size(), 2u);
+    EXPECT_EQ(table.values[0], (std::vector<double>{10.0, 20.0}));
+    EXPECT_EQ(table.values[1][0], 11.0);
+    EXPECT_TRUE(std::isnan(table.values[1][1]));
+    in.leafTrunk[2] = "ladder.h5:hot_s1"; // two leaves of one trunk at T* = 1
+    EXPECT_THROW(compare::trunkTable(std::span<const compare::AnnealInput>(&in, 1), t), core::InputError);
+}
