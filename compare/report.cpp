@@ -260,7 +260,7 @@ std::string convergenceText(const ConvergenceAssessment& a, const std::string& l
     splits("This vs cheaper", a.cheaper);
     splits("Cooling vs heating", a.heating);
     r << paragraph(m.str());
-    Table g({"test", "max|z|", "p", "Σz", "p", "global p", "Σz/√n (old, assumes independent T*)"});
+    Table g({"test", "max abs(z)", "p", "Σz", "p", "global p", "Σz/√n (old, assumes independent T*)"});
     const auto global = [&](const std::string& name, const ProtocolTest& p) {
         g.add({name, show(p.maxAbsZ, 3), show(p.maxAbsZPValue, 3), show(p.sumZ, 3), show(p.sumZPValue, 3),
                show(p.pValue, 3) + (p.globalPass ? " (pass)" : " (FAIL)"), show(p.stoufferZ, 3)});

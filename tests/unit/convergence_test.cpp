@@ -285,9 +285,9 @@ TEST(ConvergenceVerdict, TheIssuesRule)
     Rng rng = makeRng(5);
     const TrunkTable a = trunks(rng.get(), 6, 1.0, 0.5, std::vector<double>(kTemperatures, 0.0));
     const ProtocolTest same = compare::testProtocols(grid(), a, a, ProtocolTestSettings{});
-    std::vector<double> shifted(kTemperatures, 0.0);
-    shifted[2] = 50.0;
-    const ProtocolTest differs = compare::testProtocols(grid(), trunks(rng.get(), 6, 1.0, 0.5, shifted), a, ProtocolTestSettings{});
+    TrunkTable shifted = a; // the same trunks, moved by 50 noise sd at T 2 only
+    for (auto& row : shifted.values) row[2] += 50.0 * std::sqrt(1.25);
+    const ProtocolTest differs = compare::testProtocols(grid(), shifted, a, ProtocolTestSettings{});
     ASSERT_TRUE(same.allWithin && same.globalPass);
     ASSERT_FALSE(differs.allWithin);
     using compare::ConvergenceOutcome;
@@ -302,7 +302,7 @@ TEST(ConvergenceVerdict, TheIssuesRule)
     // A difference found is non-convergence even when other parts were not tested.
     const compare::ConvergenceVerdict found = compare::convergenceVerdict(&differs, 1.0, nullptr);
     EXPECT_EQ(found.outcome, ConvergenceOutcome::NotConverged);
-    EXPECT_NE(found.reason.find("beyond 2σ at T* = 1 J"), std::string::npos) << found.reason;
+    EXPECT_NE(found.reason.find("beyond 2σ at T* = 1 J (z = "), std::string::npos) << found.reason;
     // 3 + 3 trunks: 10 distinct splits, p ≥ 0.1: the global statistic cannot reject at 5%.
     const TrunkTable three{{a.values[0], a.values[1], a.values[2]}};
     const ProtocolTest few = compare::testProtocols(grid(), three, three, ProtocolTestSettings{});
