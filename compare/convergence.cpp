@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -106,7 +107,8 @@ std::string listTemperatures(const ProtocolTest& t, bool failing)
     bool first = true;
     for (const TemperatureShift& p : t.shifts)
         if (failing ? (p.testable && !p.within) : !p.testable) {
-            s << (first ? "" : ", ") << p.temperature << " J (z = " << p.z << ")";
+            s << (first ? "" : ", ") << p.temperature << " J (z = " << std::fixed << std::setprecision(2) << p.z
+              << std::defaultfloat << std::setprecision(3) << ")";
             first = false;
         }
     return s.str();
