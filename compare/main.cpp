@@ -170,7 +170,11 @@ int main(int argc, char** argv)
                   << " J   X_E/T_eff = " << c.ratio.value << " +- " << c.ratio.standardError << "\n"
                   << "verdict: " << c.verdict.outcome << " at " << 100.0 * c.verdict.confidence << "% confidence (compared on "
                   << compare::nameOf(settings.energy) << " energies; the shear energy lies " << c.shearEnergyPosition
-                  << " the ladder's range)\n";
+                  << " the ladder's range)"
+                  << (convergence && convergence->verdict.outcome == compare::ConvergenceOutcome::NotConverged
+                          ? "; but E(T*) is NOT converged, so this is the verdict of this annealing protocol"
+                          : "")
+                  << "\n";
         if (control)
             std::cout << "control on " << compare::nameOf(other.energy) << " energies: X_E = " << control->compactivity.value << " +- "
                       << control->compactivity.standardError << " J, X_E/T_eff = " << control->ratio.value << " +- "

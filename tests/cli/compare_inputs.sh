@@ -124,6 +124,10 @@ done
 [ "$(grep -cE '^\| [0-9.e+-]+ \|.*\| (pass|FAIL) \|.*\| (pass|FAIL) \|$' report5/report.md)" -eq 3 ] \
     || fail "not 3 T* rows with both pass/fail columns in report5/report.md"
 grep -qE '^convergence of E\(T\*\): (converged|not converged|not established)' compare5.log || fail "no convergence verdict on the terminal"
+if grep -q '"verdict": "not converged"' report5/summary.json; then
+    grep -q '^verdict: .*; but E(T\*) is NOT converged' compare5.log || fail "the verdict line does not state the non-convergence"
+fi
+grep -q '^verdict: .*NOT converged' compare3.log && fail "the verdict line states non-convergence where none was found"
 grep -q 'hysteresis not tested' report5/report.md && fail "hysteresis reported untested although a heating ladder was given"
 
 check() {  # check <name> <expected words in message> <args...>
