@@ -135,7 +135,7 @@ std::string listTemperatures(const ProtocolTest& t, bool failing)
 //   it is only asymptotically valid (studentised statistics: Janssen 1997, Chung & Romano 2013).
 //   The bootstrap (each protocol resampled from its own centred trunks) keeps unequal spreads but
 //   is only asymptotic: with 4 trunks per protocol its studentised replicas have too heavy a tail
-//   and it rejects at 1.4% instead of 5% (tests/unit/convergence_test.cpp), losing power; that is
+//   and it rejects at 1.8% instead of 5% (tests/unit/convergence_test.cpp), losing power; that is
 //   why it is not the default.
 ProtocolTest testProtocols(std::span<const double> temperature, const TrunkTable& a, const TrunkTable& b,
                            const ProtocolTestSettings& settings)

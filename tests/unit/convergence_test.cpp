@@ -26,7 +26,7 @@ constexpr int kTemperatures = 7;    // the shipped cooling ladders' rungs
 // are 3 of those (a correct statistic fails one of them with probability ~0.3%; the seeds are fixed).
 constexpr int kRepetitions = 500;
 constexpr double kBinomialSigmas = 3.0;
-constexpr std::size_t kReplicas = 499; // p resolution 1/500, 10× finer than α
+constexpr std::size_t kReplicas = 199; // p resolution 1/200, 10× finer than α; a Monte Carlo p is valid at any count
 
 using Rng = std::unique_ptr<gsl_rng, void (*)(gsl_rng*)>;
 
@@ -246,6 +246,7 @@ TEST(ConvergenceTest, StoufferOverRejectsCorrelatedTemperaturesWhereTheNewStatis
     Scenario s;
     s.seed = 15;
     const Rates r = run(s);
+    print("Stouffer against the new statistic, no shift, 10+10 trunks", r);
     EXPECT_GT(r.stouffer, 0.05 + 10.0 * binomialBound(0.05) / kBinomialSigmas) << "more than 10 binomial σ above 5%";
     EXPECT_GT(r.stouffer, 0.30);
     EXPECT_NEAR(r.global, 0.05, binomialBound(0.05));
@@ -254,7 +255,7 @@ TEST(ConvergenceTest, StoufferOverRejectsCorrelatedTemperaturesWhereTheNewStatis
 // Why the permutation is the default: the bootstrap over each protocol's own centred trunks
 // (inflated by √(n/(n−1)), so its variance of the mean is the unbiased one) draws its studentised
 // z from only 4 distinct trunks per protocol; replicas that repeat a trunk have a tiny SE and a
-// huge z, so its null tail is too heavy and it rejects less often than α: measured 0.014 ± 0.005
+// huge z, so its null tail is too heavy and it rejects less often than α: measured 0.018 ± 0.006
 // at 4 + 4 trunks (the permutation: 1/35 = 0.029, the most the splits allow). Asserted below 5%.
 TEST(ConvergenceTest, BootstrapIsConservativeWithFourTrunksPerProtocol)
 {
@@ -269,7 +270,7 @@ TEST(ConvergenceTest, BootstrapIsConservativeWithFourTrunksPerProtocol)
 
 // With unequal spreads (protocol b's trunks scattered 2× wider, as a shorter anneal might be) the
 // trunks are no longer exchangeable; the studentised statistics keep the permutation near α
-// (Janssen 1997): measured 0.062 (10 + 10 trunks), asserted within 3 binomial σ of 5%.
+// (Janssen 1997): measured 0.064 (10 + 10 trunks), asserted within 3 binomial σ of 5%.
 TEST(ConvergenceTest, PermutationStaysNearTheNominalRateWithUnequalSpreads)
 {
     Scenario s;
