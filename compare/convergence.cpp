@@ -287,7 +287,11 @@ ConvergenceVerdict convergenceVerdict(const ProtocolTest* cheaper, double costRa
         const std::string failing = listTemperatures(*t, true);
         std::ostringstream d;
         d.precision(3);
-        if (!failing.empty()) d << what << " beyond " << t->settings.tolerance << "σ at T* = " << failing;
+        if (!failing.empty()) {
+            d << what << " beyond " << t->settings.tolerance << "σ at T* = " << failing;
+            if (!t->ruleFalseAlarm.empty())
+                d << " (with no difference this rule would fail " << 100.0 * t->ruleFalseAlarm.back() << "% of the time here)";
+        }
         if (!t->globalPass)
             d << (failing.empty() ? what + " by" : ";") << " the global statistic (p = " << t->pValue << " ≤ "
               << t->settings.significance << ")";

@@ -255,7 +255,11 @@ std::string convergenceText(const ConvergenceAssessment& a, const std::string& l
         const double n = test->distinctSplits, alpha = test->settings.significance;
         m << " " << name << ": " << show(n, 6) << " distinct splits of the trunks, so the smallest attainable p is about "
           << show(1.0 / n, 3) << " and the attained false-alarm rate is " << show(100.0 * std::floor(n * alpha) / n, 3) << "%"
-          << (n * alpha < 1.0 ? " (" + bold("too few trunks: the global statistic cannot reject") + ")" : "") << ".";
+          << (n * alpha < 1.0 ? " (" + bold("too few trunks: the global statistic cannot reject") + ")"
+              : n * alpha < 2.0 ? " (the min-p combination then rejects only when the observed split is the most extreme one for both "
+                                  "max abs(z) and |Σz|; more trunks give the global test power)"
+                                : "")
+          << ".";
     };
     splits("This vs cheaper", a.cheaper);
     splits("Cooling vs heating", a.heating);
