@@ -155,8 +155,17 @@ ShearInput readShear(const std::string& path, EnergyKind kind)
     return s;
 }
 
-AnnealInput readAnneal(const std::string& path, EnergyKind kind)
+AnnealInput readAnneal(const std::string& path, EnergyKind kind, core::Index ensembleBlocks)
 {
+    {
+        const core::io::H5File f = core::io::H5File::openReadOnly(path);
+        if (f.hasAttribute("/", "program") && f.stringAttribute("/", "program") == "replica_exchange") {
+            if (kind != EnergyKind::Inherent)
+                throw core::InputError(path + ": a replica_exchange (inherent-structure ensemble) file holds inherent-structure "
+                                              "energies only; compare it with --energy inherent");
+            return readEnsemble(path, ensembleBlocks);
+        }
+    }
     const core::io::H5File f = core::io::H5File::openReadOnly(path);
     AnnealInput a;
     readIdentity(f, path, "edwards_anneal", a);
@@ -180,6 +189,55 @@ AnnealInput readAnneal(const std::string& path, EnergyKind kind)
         if (!f.hasObject(group + "/E/value") || !f.hasObject(group + "/T_aux/value")) continue;
         a.paths.push_back({name, f.readDoubles(group + "/T_aux/value").values, f.readDoubles(group + "/E/value").values});
     }
+    return a;
+}
+
+AnnealInput readEnsemble(const std::string& path, core::Index blocks)
+{
+    if (blocks < 2) throw core::InputError("--ensemble-blocks = " + std::to_string(blocks) + " is out of range; allowed: >= 2");
+    const core::io::H5File f = core::io::H5File::openReadOnly(path);
+    AnnealInput a;
+    readIdentity(f, path, "replica_exchange", a);
+    a.program = "replica_exchange";
+    const std::string mode = f.stringAttribute("/ladder", "mode");
+    if (mode != "canonical")
+        throw core::InputError(path + ": replica_exchange mode " + mode + "; compare takes the canonical mode (the inherent-structure ensemble)");
+    a.temperatureUnit = f.doubleAttribute("/ladder", "temperature_unit");
+    const std::vector<double> temperature = f.readDoubles("/ladder/temperature").values;
+    const std::vector<double> energy = f.readDoubles("/ladder/inherent/E_inherent/value").values;
+    const std::vector<double> converged = f.readDoubles("/ladder/inherent/converged/value").values;
+    const std::vector<std::int64_t> step = f.readInts("/ladder/inherent/E_inherent/step").values;
+    const std::size_t rungs = temperature.size();
+    if (rungs < 2 || energy.size() != step.size() * rungs || converged.size() != energy.size())
+        throw core::InputError(path + ": /ladder/inherent/E_inherent does not hold one value per rung and quench");
+    const double discard = std::stod(f.stringAttribute("/parameters", "measure.discard"));
+    const double steps = std::stod(f.stringAttribute("/parameters", "run.steps"));
+    // The quenches of the production after the discarded start, as replica_exchange's own averages.
+    std::vector<std::size_t> kept;
+    for (std::size_t q = 0; q < step.size(); ++q)
+        if (static_cast<double>(step[q]) > discard * steps) kept.push_back(q);
+    const std::size_t perBlock = kept.size() / static_cast<std::size_t>(blocks);
+    if (perBlock < 2)
+        throw core::InputError(path + ": " + std::to_string(kept.size()) + " quenches after measure.discard, too few for " +
+                               std::to_string(blocks) + " blocks of at least 2 (--ensemble-blocks)");
+    for (core::Index b = 0; b < blocks; ++b) {
+        const std::string trunk = path + ":block" + std::to_string(b);
+        ++a.trunks;
+        for (std::size_t k = 0; k < rungs; ++k) {
+            double sum = 0.0;
+            std::size_t n = 0;
+            for (std::size_t i = static_cast<std::size_t>(b) * perBlock; i < static_cast<std::size_t>(b + 1) * perBlock; ++i) {
+                const std::size_t q = kept[i];
+                if (converged[q * rungs + k] < 0.5) continue;
+                sum += energy[q * rungs + k];
+                ++n;
+            }
+            if (n == 0) throw core::InputError(path + ": no converged quench at rung " + std::to_string(k) + " in block " + std::to_string(b));
+            a.leaves.push_back({"block" + std::to_string(b) + "/T" + std::to_string(k), temperature[k], sum / static_cast<double>(n), true, "minimum"});
+            a.leafTrunk.push_back(trunk);
+        }
+    }
+    a.annealingSteps = a.totalSteps = (1.0 - discard) * steps * static_cast<double>(rungs);
     return a;
 }
 

@@ -68,14 +68,30 @@ struct AnnealInput {
     double annealingSteps = std::numeric_limits<double>::quiet_NaN(); ///< steps of segments that ramp T* or T_aux
     double totalSteps = std::numeric_limits<double>::quiet_NaN();     ///< steps of all segments
     std::vector<AnnealPath> paths;  ///< every path (leaves and branches) with its E series
+    /// "edwards_anneal" (the Makse–Kurchan protocol, leaves at T_aux → 0) or "replica_exchange"
+    /// (the canonical inherent-structure ensemble, readEnsemble)
+    std::string program = "edwards_anneal";
 };
 
 /// @throws core::InputError naming the file: not HDF5, `program` ≠ shear_md, an unknown
 ///         schema_version, no T_eff (neither all/T_eff nor all/T_eff_switch_on), no energy series of `kind`
 ShearInput readShear(const std::string& path, EnergyKind kind = EnergyKind::Elastic);
-/// @throws core::InputError naming the file: not HDF5, `program` ≠ edwards_anneal, an unknown
-///         schema_version, no /results/paths, no leaf, or a leaf without the energy of `kind`
-AnnealInput readAnneal(const std::string& path, EnergyKind kind = EnergyKind::Elastic);
+/// An edwards_anneal output, or a replica_exchange one (readEnsemble, with `ensembleBlocks`).
+/// @throws core::InputError naming the file: not HDF5, `program` neither edwards_anneal nor
+///         replica_exchange, an unknown schema_version, no /results/paths, no leaf, or a leaf
+///         without the energy of `kind` (a replica_exchange file has inherent energies only)
+AnnealInput readAnneal(const std::string& path, EnergyKind kind = EnergyKind::Elastic, core::Index ensembleBlocks = 4);
+
+/// What compare takes from one replica_exchange output of the canonical mode: the inherent-structure
+/// ensemble P(ν) ∝ ∫_{B_ν} e^{−E/T} at every rung T, as an AnnealInput whose "leaves" are block
+/// means of the quenched energies. The production after the file's measure.discard is cut into
+/// `blocks` consecutive blocks; a block is one trunk (all rungs over the same stretch of time, so
+/// it keeps the correlation the exchange makes between rungs) and each (block, rung) one leaf with
+/// the mean E_IS of its converged quenches (both kinds of energy are E_IS: these states are minima).
+/// annealingSteps = production replica-steps of the file (its cost).
+/// @throws core::InputError naming the file: `program` ≠ replica_exchange, not the canonical mode,
+///         fewer than 2 quenches per block at some rung, blocks < 2
+AnnealInput readEnsemble(const std::string& path, core::Index blocks);
 
 /// @throws core::InputError when two inputs differ in particle count or in φ (by more than 1e-3
 ///         absolute: the packing protocol stops within 1e-4 of its target)

@@ -21,7 +21,9 @@ constexpr const char* kUsage =
     "usage: compare --shear S.h5 [--shear ...] --anneal A.h5 [--anneal ...] --out DIR [options]\n"
     "  --shear FILE       shear_md output with /results/all/T_eff (or T_eff_switch_on) and the\n"
     "                     energy series /observables/inherent_energy or elastic_energy (several: pooled)\n"
-    "  --anneal FILE      edwards_anneal output of a T* ladder (several: leaves pooled)\n"
+    "  --anneal FILE      edwards_anneal output of a T* ladder (several: leaves pooled), or a canonical\n"
+    "                     replica_exchange output: the inherent-structure ensemble (with --energy inherent)\n"
+    "  --ensemble-blocks N  blocks of each replica_exchange production, the independent trunks (4)\n"
     "  --anneal-shorter FILE  the same ladder annealed for a shorter time: the report's convergence check\n"
     "  --anneal-heating FILE  the same T* reached by heating (tools/heating_ladder.sh): the hysteresis check\n"
     "  --target-strain S  extrapolate the error bars to a shear run of strain S (the paper-length study)\n"
@@ -63,6 +65,7 @@ int main(int argc, char** argv)
     compare::ReportContext context;
     std::string out;
     compare::ComparisonSettings settings;
+    core::Index ensembleBlocks = 4;
     settings.energy = compare::EnergyKind::Elastic;
     try {
         for (int i = 1; i < argc; ++i) {
@@ -77,6 +80,7 @@ int main(int argc, char** argv)
             else if (key == "--anneal") annealPaths.push_back(value);
             else if (key == "--anneal-shorter") shorterPaths.push_back(value);
             else if (key == "--anneal-heating") heatingPaths.push_back(value);
+            else if (key == "--ensemble-blocks") ensembleBlocks = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--target-strain") context.targetStrain = parseNumber(key, value);
             else if (key == "--target-seeds") context.targetSeeds = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--out") out = value;
@@ -108,7 +112,7 @@ int main(int argc, char** argv)
             std::vector<compare::ShearInput> shear;
             for (const auto& p : shearPaths) shear.push_back(compare::readShear(p, kind));
             std::vector<compare::AnnealInput> anneal;
-            for (const auto& p : annealFiles) anneal.push_back(compare::readAnneal(p, kind));
+            for (const auto& p : annealFiles) anneal.push_back(compare::readAnneal(p, kind, ensembleBlocks));
             return std::pair{std::move(shear), std::move(anneal)};
         };
         auto [shear, anneal] = readAll(settings.energy, annealPaths);
@@ -121,7 +125,7 @@ int main(int argc, char** argv)
         }
         // Convergence: the ladder against the cheaper one and against heating, per independent trunk.
         std::vector<compare::AnnealInput> heating;
-        for (const auto& p : heatingPaths) heating.push_back(compare::readAnneal(p, settings.energy));
+        for (const auto& p : heatingPaths) heating.push_back(compare::readAnneal(p, settings.energy, ensembleBlocks));
         compare::checkSameSystem(c.shear, heating);
         std::optional<compare::ConvergenceAssessment> convergence;
         if (shorter || !heating.empty()) {

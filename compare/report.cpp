@@ -510,7 +510,18 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         r << paragraph(m.str());
     }
     const std::vector<EndStateCount> classes = endStateCounts(c);
-    {
+    const bool ensemble = !c.anneal.empty() && c.anneal.front().program == "replica_exchange";
+    if (ensemble) {
+        r << paragraph("Measure tested: the " + bold("inherent-structure ensemble") +
+                       " at temperature T*, P(ν) ∝ ∫ over the basin of ν of e^(−E/T*) — the mechanically stable packings (minima "
+                       "of E) weighted by their Boltzmann basin integral, e^(−E_ν/T*)/(σ_ν √det′H_ν) in the harmonic limit. It exists "
+                       "at every T* (no T_aux → 0 limit). Sampler: replica exchange (parallel tempering) of canonical BAOAB "
+                       "Langevin runs on E at a ladder of T* (replica_exchange, canonical mode), every sample quenched by FIRE to "
+                       "its minimum; exact for the canonical measure at each rung, checked against closed forms and the enumerated "
+                       "small system (README). Each trunk below is one stretch of time of one run (all rungs), so the errors and "
+                       "the convergence tests come from independent blocks. The Makse–Kurchan annealing, the paper's method, is "
+                       "reported beside it (paper-method/), with the classification of its end states.");
+    } else {
         const EndStateCount& all = classes.back();
         std::ostringstream m;
         m << "Measure tested: e^(−E/T*) over the stationary points of E, each weighted by 1/|det H| (Makse–Kurchan, "
