@@ -17,3 +17,19 @@ grantherm_set_warnings(anneal_series)
 add_executable(anneal_ladder anneal_ladder.cpp)
 target_link_libraries(anneal_ladder PRIVATE grantherm::core)
 grantherm_set_warnings(anneal_ladder)
+
+# replica_exchange: parallel tempering on e^{-E/T} (the inherent-structure ensemble) or on the
+# Makse-Kurchan measure with a ladder in T_aux.
+add_library(replica_exchange_lib STATIC replica_config.cpp run_replica_exchange.cpp)
+target_include_directories(replica_exchange_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(replica_exchange_lib PUBLIC grantherm::core Boost::program_options)
+grantherm_set_warnings(replica_exchange_lib)
+
+add_executable(replica_exchange replica_exchange.cpp)
+target_link_libraries(replica_exchange PRIVATE replica_exchange_lib)
+grantherm_set_warnings(replica_exchange)
+
+# series_statistics: mean, blocking error and integrated autocorrelation time of a stored series.
+add_executable(series_statistics series_statistics.cpp)
+target_link_libraries(series_statistics PRIVATE grantherm::core)
+grantherm_set_warnings(series_statistics)

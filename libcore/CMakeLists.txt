@@ -27,6 +27,7 @@ add_library(core STATIC
   src/edwards/jammed_energy.cpp
   src/edwards/schedule.cpp
   src/edwards/edwards_sampler.cpp
+  src/edwards/replica_exchange.cpp
   src/minimize/inherent_structure.cpp
 )
 add_library(grantherm::core ALIAS core)

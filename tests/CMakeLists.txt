@@ -47,12 +47,20 @@ add_executable(physics_tests
   physics/fdr_fluid_test.cpp
   physics/edwards_sampler_test.cpp
   physics/edwards_toy_test.cpp
+  physics/replica_exchange_test.cpp
 )
 target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
 target_compile_definitions(physics_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(physics_tests)
 gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# validation: slower, tighter statistical twins of physics tests (minutes); not run by CI.
+add_executable(validation_tests validation/replica_exchange_validation_test.cpp)
+target_include_directories(validation_tests PRIVATE support)
+target_link_libraries(validation_tests PRIVATE grantherm::core GTest::gtest_main)
+grantherm_set_warnings(validation_tests)
+gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 
 # cli: shear_md as a program — bad inputs (exit code 2, message, no output) and kill -9 + resume.
 add_test(NAME cli.bad_inputs
@@ -76,6 +84,10 @@ add_test(NAME cli.anneal_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_resume.sh $<TARGET_FILE:edwards_anneal>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_anneal_resume)
 set_tests_properties(cli.anneal_bad_schedules cli.anneal_resume PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.replica_exchange
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/replica_exchange_cli.sh $<TARGET_FILE:replica_exchange>
+                 $<TARGET_FILE:edwards_anneal> ${CMAKE_CURRENT_BINARY_DIR}/cli_replica_exchange)
+set_tests_properties(cli.replica_exchange PROPERTIES LABELS cli TIMEOUT 300)
 
 # cli: compare — a tiny real study gives a complete report; bad inputs give exit code 2 and no output.
 add_test(NAME cli.compare_inputs

@@ -12,8 +12,11 @@ namespace core::edwards {
 EdwardsSampler::EdwardsSampler(ParticleSystem particles, Box box, contact::Hertz hertz, SamplerParams params)
     : particles_(std::move(particles)), box_(box), hertz_(hertz), params_(params), neighbors_(params.skin)
 {
-    if (!(params_.jammedCoefficient > 0.0) || !std::isfinite(params_.jammedCoefficient))
-        throw InputError("sampler: c_J = " + std::to_string(params_.jammedCoefficient) + " m/N; it must be > 0");
+    // c_J = 0 is allowed: U = aE, and with T* = T_aux the canonical measure e^{−E/T} (the
+    // replica-exchange ladder of the inherent-structure ensemble). Δt then follows ω_max of aH,
+    // which maxAngularFrequency computes for c_J = 0 as well.
+    if (!(params_.jammedCoefficient >= 0.0) || !std::isfinite(params_.jammedCoefficient))
+        throw InputError("sampler: c_J = " + std::to_string(params_.jammedCoefficient) + " m/N; it must be >= 0");
 }
 
 EdwardsSampler::EdwardsSampler(ParticleSystem particles, Box box, contact::Hertz hertz, SamplerParams params,

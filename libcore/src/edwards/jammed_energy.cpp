@@ -37,12 +37,15 @@ void evaluateLandscape(const contact::Hertz& hertz, const ParticleSystem& partic
         out.maxStiffness = std::max(out.maxStiffness, c.secondDerivative);
         out.contacts.push_back(c);
     }
-    // Second pass: needs every F_i complete, hence after the first.
+    // Second pass: needs every F_i complete, hence after the first. Skipped for c_J = 0 (the
+    // canonical sampler), where ∇E_J = 0 exactly.
     const double twoC = 2.0 * jammedCoefficient;
-    for (const LandscapeContact& c : out.contacts) {
-        const Vec3 g = -twoC * c.stiffnessTimes(out.force.col(c.i) - out.force.col(c.j));
-        out.jammedGradient.col(c.i) += g;
-        out.jammedGradient.col(c.j) -= g;
+    if (twoC != 0.0) {
+        for (const LandscapeContact& c : out.contacts) {
+            const Vec3 g = -twoC * c.stiffnessTimes(out.force.col(c.i) - out.force.col(c.j));
+            out.jammedGradient.col(c.i) += g;
+            out.jammedGradient.col(c.j) -= g;
+        }
     }
     out.jammedEnergy = jammedCoefficient * out.force.squaredNorm();
 }

@@ -2,6 +2,8 @@
 /// Block averages of correlated time series: streaming blocks, fixed blocks and Flyvbjerg–Petersen.
 #include "core/observe/block_average.hpp"
 
+#include <gsl/gsl_statistics_double.h>
+
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -124,6 +126,22 @@ Estimate plateauEstimate(std::span<const double> series)
             return {mean, levels[k].standardError, levels[k].blocks};
     }
     return {mean, kNaN, 0};
+}
+
+CorrelatedEstimate correlatedEstimate(std::span<const double> series)
+{
+    const Estimate plateau = plateauEstimate(series);
+    const double n = static_cast<double>(series.size());
+    const double variance = gsl_stats_variance(series.data(), 1, series.size());
+    CorrelatedEstimate out{plateau, 0.5, true};
+    if (std::isnan(plateau.standardError)) {
+        const std::vector<BlockingLevel> levels = blockingAnalysis(series);
+        out.estimate.standardError = levels.back().standardError;
+        out.estimate.blocks = levels.back().blocks;
+        out.plateau = false;
+    }
+    if (variance > 0.0) out.integratedTime = n * out.estimate.standardError * out.estimate.standardError / (2.0 * variance);
+    return out;
 }
 
 } // namespace core::observe

@@ -17,7 +17,7 @@ namespace core::edwards {
 
 /// Sampling parameters that do not change along a schedule.
 struct SamplerParams {
-    double jammedCoefficient = 1.0; ///< c_J [m/N]
+    double jammedCoefficient = 1.0; ///< c_J [m/N], ≥ 0 (0: U = aE, the canonical sampler)
     double skin = 10e-6;            ///< neighbour-list skin [m]
     double targetOmegaDt = 0.2;     ///< ω_max Δt chosen at every re-check (Verlet limit: 2)
     double frictionRatio = 0.004;   ///< Langevin friction γ = frictionRatio · ω_max (see README: slow modes)

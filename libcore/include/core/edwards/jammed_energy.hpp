@@ -55,7 +55,7 @@ struct Landscape {
 /// ∇_k E_J = −2 c_J Σ_j K_kj (F_k − F_j) in one pass over the contacts (the images are those of
 /// the first pass, so pairs across periodic and Lees–Edwards boundaries are handled alike).
 /// Only the elastic part of the Hertz law is used: the landscape has no damping.
-/// @param jammedCoefficient c_J [m/N], > 0
+/// @param jammedCoefficient c_J [m/N], ≥ 0 (0: ∇E_J = 0 and E_J = 0 without the second pass)
 void evaluateLandscape(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box,
                        const neighbor::NeighborList& neighbors, double jammedCoefficient, Landscape& out);
 

@@ -86,4 +86,18 @@ std::vector<BlockingLevel> blockingAnalysis(std::span<const double> series);
 /// @pre series.size() ≥ 4 (throws InputError otherwise).
 Estimate plateauEstimate(std::span<const double> series);
 
+/// A correlated series' mean with its blocking error and its integrated autocorrelation time.
+struct CorrelatedEstimate {
+    Estimate estimate;     ///< mean and standard error (the plateau of blockingAnalysis())
+    double integratedTime; ///< τ_int [samples], var(mean) = 2 τ_int σ²/n (1/2 for independent samples)
+    bool plateau;          ///< false: no blocking plateau; the error and τ_int are then the largest
+                           ///< level's (a lower bound: the series is too short for its correlation time)
+};
+
+/// plateauEstimate() with τ_int = n·SE²/(2σ²), σ² the sample variance (GSL), so that the number
+/// of independent samples is n/(2τ_int). Without a plateau the largest level with ≥ 4 blocks is
+/// used and `plateau` is false. A constant series has τ_int = 1/2 and error 0.
+/// @pre series.size() ≥ 4 (throws InputError otherwise).
+CorrelatedEstimate correlatedEstimate(std::span<const double> series);
+
 } // namespace core::observe
