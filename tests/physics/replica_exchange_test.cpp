@@ -73,7 +73,7 @@ namespace {
 
 /// E = ½ Σ_k λ_k x_k² over the six coordinates of two walkers.
 struct Harmonic {
-    static constexpr double kBox = 1000.0;
+    static constexpr double kBox = 1e5; // the softest mode's rms at T = 4 is 200: no image is ever reached
     std::array<double, 6> stiffness{1.0, 0.3, 0.1, 1e-2, 1e-3, 1e-4};
     double operator()(core::ParticleSystem& p, double /*temperature*/) const
     {
