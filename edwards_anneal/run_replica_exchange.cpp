@@ -483,7 +483,7 @@ private:
             r["E_inherent_plateau"].push_back(eis.plateau ? 1.0 : 0.0);
             r["quenches"].push_back(static_cast<double>(isAll.size()));
             r["quench_failures"].push_back(failures);
-            r["T_conf"].push_back(tc * exchange_->ladder().temperature(k)), r["T_conf_err"].push_back(tcErr * exchange_->ladder().temperature(k));
+            r["T_conf"].push_back(tc), r["T_conf_err"].push_back(tcErr);
             r["temperature"].push_back(exchange_->ladder().temperature(k));
             r["samples"].push_back(static_cast<double>(column(series_[0], k, config_.sampleEvery).size()));
         }
@@ -523,22 +523,28 @@ private:
         scalar("round_trips", static_cast<double>(exchange_->ladder().roundTrips()), "1",
                "returns of a replica to the lowest rung after reaching the top, summed over replicas");
         scalar("seed", static_cast<double>(config_.seed), "1", "sampler.seed of this run: /results are one seed's independent estimate");
-        scalar("wall_time_per_replica_step", wallPerReplicaStep, "s", "wall time per step of one replica (this process, incl. quenches)");
+        // Outside /results: wall time differs between an uninterrupted and a resumed run.
+        file_->writeDataset("/timing/wall_time_per_replica_step", std::span<const double>(&wallPerReplicaStep, 1), {}, "s",
+                            "wall time per step of one replica in this process (incl. quenches and output)");
         file_->setAttribute("/results", "per_seed", "every value is this run's (one seed's) estimate; runs with other seeds are independent");
 
-        std::cout << "rung  T/unit      <E>/(N unit)        <E_IS>/(N unit)      tau_E   tau_IS  T_conf/T       acc(k,k+1) quenches(fail)\n";
+        std::cout << "rung  T/unit       <E>/(N unit)              <E_IS>/(N unit)           tau_E/steps  tau_IS/steps  T_conf/T          acc(k,k+1)  quenches (failed)\n";
         const double n = static_cast<double>(prepared_.particles.size());
         const double u = energyUnit_;
+        const auto pm = [](double v, double e, int p) {
+            std::ostringstream o;
+            o << std::setprecision(p) << v << " +- " << std::setprecision(2) << e;
+            return o.str();
+        };
         for (Index k = 0; k < rungs; ++k) {
             const auto i = static_cast<std::size_t>(k);
-            std::cout << std::left << std::setw(6) << k << std::setw(12) << std::setprecision(4) << r["temperature"][i] / u
-                      << std::setw(10) << std::setprecision(6) << r["E"][i] / (n * u) << "+- " << std::setw(7) << std::setprecision(2)
-                      << r["E_err"][i] / (n * u) << std::setw(10) << std::setprecision(6) << r["E_inherent"][i] / (n * u) << "+- "
-                      << std::setw(8) << std::setprecision(2) << r["E_inherent_err"][i] / (n * u) << std::setw(8) << std::setprecision(3)
-                      << r["E_iat"][i] << std::setw(8) << r["E_inherent_iat"][i] << std::setw(6) << std::setprecision(4)
-                      << r["T_conf"][i] / r["temperature"][i] << "+- " << std::setw(6) << std::setprecision(2)
-                      << r["T_conf_err"][i] / r["temperature"][i] << std::setw(11) << std::setprecision(3)
-                      << (k + 1 < rungs ? r["acceptance"][i] : kNaN) << r["quenches"][i] << "(" << r["quench_failures"][i] << ")"
+            const double t = r["temperature"][i];
+            std::cout << std::left << std::setw(6) << k << std::setw(13) << std::setprecision(4) << t / u << std::setw(26)
+                      << pm(r["E"][i] / (n * u), r["E_err"][i] / (n * u), 7) << std::setw(26)
+                      << pm(r["E_inherent"][i] / (n * u), r["E_inherent_err"][i] / (n * u), 7) << std::setw(13) << std::setprecision(3)
+                      << r["E_iat"][i] << std::setw(14) << r["E_inherent_iat"][i] << std::setw(18)
+                      << pm(r["T_conf"][i] / t, r["T_conf_err"][i] / t, 4) << std::setw(12) << std::setprecision(3)
+                      << (k + 1 < rungs ? r["acceptance"][i] : kNaN) << r["quenches"][i] << " (" << r["quench_failures"][i] << ")"
                       << std::right << "\n";
         }
         std::cout << "round trips: " << exchange_->ladder().roundTrips() << "\n";

@@ -36,8 +36,7 @@ check() {  # check <name> <expected words in message> <args...>
         echo "FAIL $name: $why"
     fi
 }
-base=(--packing.from prep.h5 --out out.h5 --run.steps 2000 --ladder.swap-every 10 --measure.sample-every 50
-      --measure.quench-every 500)
+base=(--packing.from prep.h5 --out out.h5 --run.steps 2000 --ladder.swap-every 10 --measure.sample-every 50)
 check one-temperature "has 1 temperature" "${base[@]}" --ladder.temperatures "1"
 check no-temperature "has 0 temperature" "${base[@]}" --ladder.temperatures ""
 check unsorted "not sorted" "${base[@]}" --ladder.temperatures "1 3 2"
@@ -78,14 +77,14 @@ code=$?
 [ $code -eq 137 ] || fail "the fault-injected run was not killed (exit $code)"
 [ -f killed.h5 ] && fail "a killed run left a final output file"
 [ -f killed.h5.checkpoint.h5 ] || fail "the previous checkpoint did not survive the kill"
-"$exe" "${args[@]}" --ladder.swap-every 20 --out killed.h5 --resume > changed.log 2>&1
+"$exe" "${args[@]}" --sampler.friction-ratio 0.02 --out killed.h5 --resume > changed.log 2>&1
 code=$?
 [ $code -eq 2 ] || fail "resume with a changed key exited $code, not 2"
-grep -q "resume: ladder.swap-every" changed.log || fail "the refused resume does not name the changed key"
+grep -q "resume: sampler.friction-ratio" changed.log || fail "the refused resume does not name the changed key"
 "$exe" "${args[@]}" --out killed.h5 --resume > resumed.log 2>&1 || fail "resume failed: $(tail -3 resumed.log)"
 grep -q "resuming from" resumed.log || fail "resume did not start from the checkpoint"
 for group in /ladder /results /replicas /prepared; do
-    h5diff --exclude-path /results/wall_time_per_replica_step straight.h5 killed.h5 "$group" > diff.txt 2>&1 ||
+    h5diff straight.h5 killed.h5 "$group" > diff.txt 2>&1 ||
         fail "$group differs after kill -9 and resume: $(head -5 diff.txt)"
 done
 [ -f killed.h5.checkpoint.h5 ] && fail "the checkpoint was not removed after completion"
