@@ -21,7 +21,15 @@ done
 wait
 "$build/edwards_anneal/replica_exchange" "${common[@]}" --sampler.seed 3 --ladder.start hot --ladder.hot-steps 5000 \
     --out is_hot_s3.h5 > is_hot_s3.log
+# The longer run on the crossing region: 9 rungs T = 60 ... 120, 10^5 steps, seed 4.
+ladder9=$(awk 'BEGIN{for(k=0;k<9;k++) printf "%.4g ", 60*2^(k/8)}')
+"$build/edwards_anneal/replica_exchange" --packing.from prep.h5 --ladder.temperatures "$ladder9" --run.steps 100000 \
+    --ladder.swap-every 50 --measure.sample-every 50 --measure.quench-every 2000 --sampler.seed 4 --out is_long_s4.h5 > is_long_s4.log
+# Today's sampler annealed T_aux 1 -> 1e-12 at T* = 10 (2.2e5 steps): the residual force it reaches.
+printf '[schedule]\nsample-every = 100\n[path anneal]\nsegment = steps=20000 T_star=10 T_aux=1\nsegment = steps=200000 T_aux=->1e-12\n' > anneal_to_zero.ini
+"$build/edwards_anneal/edwards_anneal" --schedule anneal_to_zero.ini --packing.from prep.h5 --out anneal0.h5 > anneal0.log
 printf '[schedule]\nsample-every = 50\n[path held]\nsegment = steps=100000 T_star=10 T_aux=1\n' > held.ini
 "$build/edwards_anneal/edwards_anneal" --schedule held.ini --packing.from prep.h5 --out held.h5 > held.log
 for q in E E_J; do "$build/edwards_anneal/series_statistics" held.h5 /paths/held/$q 0.2; done
-for f in is_cold_s1 is_cold_s2 is_hot_s3; do tail -22 $f.log; done
+for f in is_cold_s1 is_cold_s2 is_hot_s3 is_long_s4; do tail -22 $f.log; done
+cat anneal0.log
