@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// Unit tests of block averages: brute-force block means, and error bars of AR(1) and white noise.
 #include "core/observe/block_average.hpp"
+#include "core/random/random_stream.hpp"
 
 #include "approx.hpp"
 
@@ -339,3 +340,23 @@ TEST(BlockingPlateau, NoPlateauForARampGivesNaN)
 }
 
 } // namespace
+
+TEST(CorrelatedEstimate, IntegratedTimeOfAnAr1SeriesMatchesTheClosedForm)
+{
+    // x_{k+1} = ρ x_k + √(1−ρ²) ξ: var(mean) = (σ²/n)(1+ρ)/(1−ρ), so τ_int = (1+ρ)/(2(1−ρ)) = 9.5 at ρ = 0.9.
+    constexpr double kRho = 0.9;
+    core::random::RandomStream rng(4, core::random::StreamId::Test);
+    std::vector<double> x(1 << 18);
+    double v = 0.0;
+    for (double& s : x) s = v = kRho * v + std::sqrt(1.0 - kRho * kRho) * rng.gaussian();
+    const core::observe::CorrelatedEstimate e = core::observe::correlatedEstimate(x);
+    const double exact = (1.0 + kRho) / (2.0 * (1.0 - kRho));
+    EXPECT_TRUE(e.plateau);
+    // 2^18 samples ≈ 1.4·10⁴ correlation times: the plateau's own error is ~5%, and the blocking
+    // rule leaves at most ~2 of those as underestimate (block_average.hpp), hence 15%.
+    EXPECT_NEAR(e.integratedTime / exact, 1.0, 0.15) << "tau_int = " << e.integratedTime;
+    // Independent samples: τ_int = 1/2.
+    std::vector<double> white(1 << 14);
+    for (double& s : white) s = rng.gaussian();
+    EXPECT_NEAR(core::observe::correlatedEstimate(white).integratedTime, 0.5, 0.1);
+}
