@@ -95,7 +95,10 @@ set_tests_properties(cli.replica_exchange PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.compare_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_inputs.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:edwards_anneal>
                  $<TARGET_FILE:compare> ${CMAKE_CURRENT_BINARY_DIR}/cli_compare)
-set_tests_properties(cli.compare_inputs PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.compare_ensemble
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_ensemble.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:replica_exchange>
+                 $<TARGET_FILE:compare> ${CMAKE_CURRENT_BINARY_DIR}/cli_compare_ensemble)
+set_tests_properties(cli.compare_inputs cli.compare_ensemble PROPERTIES LABELS cli TIMEOUT 300)
 
 # workflow: the study as a Snakemake workflow (issue 7) — the CI study end to end with the local
 # profile, the paper study's dry run (job counts, resource requests), and the CI study through the

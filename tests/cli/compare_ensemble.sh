@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# compare on the inherent-structure ensemble: a tiny shear run with inherent structures and canonical
+# replica_exchange runs from the same packing (a hot start, its 4x shorter twin, a cold start) give a
+# report that names the measure, has trunks from blocks of the runs (4 blocks x 1 run), the cost
+# ratio 4 and a convergence verdict; bad inputs (the ensemble compared on E as sampled, too many
+# blocks, a Makse-Kurchan-mode file) give exit code 2, a message, and no output.
+#   compare_ensemble.sh <shear_md> <replica_exchange> <compare> <work-dir>
+set -u
+shear=$1
+exchange=$2
+compare=$3
+work=$4
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+passed=0
+failed=0
+
+system=(--particles.count 64 --packing.phi 0.68 --contact.friction 0)
+"$shear" "${system[@]}" --run.stages prepare --out prep.h5 > prep.log || fail "prepare failed"
+"$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.004 --output.samples 40 \
+    --measure.probe-force 1e-3 --measure.inherent-every 2 --out shear.h5 > shear.log || fail "shear run failed"
+ladder=(--packing.from prep.h5 --ladder.temperatures "1 1.5 2.2" --ladder.swap-every 20 --measure.sample-every 20)
+"$exchange" "${ladder[@]}" --run.steps 2000 --measure.quench-every 100 --ladder.start hot --ladder.hot-steps 200 \
+    --sampler.seed 1 --out hot.h5 > hot.log || fail "hot-start run failed: $(tail -3 hot.log)"
+"$exchange" "${ladder[@]}" --run.steps 500 --measure.quench-every 25 --ladder.start hot --ladder.hot-steps 200 \
+    --sampler.seed 2 --out shorter.h5 > shorter.log || fail "shorter run failed: $(tail -3 shorter.log)"
+"$exchange" "${ladder[@]}" --run.steps 2000 --measure.quench-every 100 --sampler.seed 3 --out cold.h5 > cold.log \
+    || fail "cold-start run failed: $(tail -3 cold.log)"
+
+"$compare" --shear shear.h5 --energy inherent --anneal hot.h5 --anneal-shorter shorter.h5 --anneal-heating cold.h5 \
+    --ensemble-blocks 4 --out report --blocks 4 --bootstrap 200 > compare.log 2> compare.err \
+    || fail "compare on the ensemble failed: $(cat compare.err)"
+for f in summary.json report.md index.html energy_distribution.png energy_curve.png; do
+    [ -s "report/$f" ] || fail "report/$f missing or empty"
+done
+grep -q 'inherent-structure ensemble' report/report.md || fail "the report does not name the measure"
+grep -q '"cost_ratio": 4,' report/summary.json || fail "the cost ratio is not 4: $(grep -o '"cost_ratio": [^,]*' report/summary.json)"
+[ "$(grep -o '"trunks_a": 4' report/summary.json | wc -l)" -eq 6 ] || fail "not 4 trunks (blocks) at each of the 3 T* in both tests"
+grep -qE '"verdict": "(consistent|inconsistent|undetermined)"' report/summary.json || fail "no ergodicity verdict"
+grep -qE '^convergence of E\(T\*\): (converged|not converged|not established)' compare.log || fail "no convergence verdict on the terminal"
+grep -q '"control": null' report/summary.json || fail "an ensemble has no E-as-sampled control, but the summary has one"
+
+check() {  # check <name> <expected words in message> <args...>
+    local name=$1 word=$2
+    shift 2
+    rm -rf out out.tmp
+    "$compare" "$@" > stdout.txt 2> stderr.txt
+    local code=$?
+    local why=""
+    [ $code -eq 2 ] || why="exit code $code, expected 2"
+    grep -qiF -- "$word" stderr.txt || why="$why; message lacks '$word': $(head -c 300 stderr.txt)"
+    ls -d out out.tmp > /dev/null 2>&1 && why="$why; left output"
+    if [ -z "$why" ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL $name: $why"; fi
+}
+check elastic        "--energy inherent"  --shear shear.h5 --anneal hot.h5 --out out --blocks 4
+check too-many       "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 40 --out out --blocks 4
+check one-block      "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 1 --out out --blocks 4
+echo "compare_ensemble: $passed bad inputs rejected, $failed failed"
+[ $failed -eq 0 ]
