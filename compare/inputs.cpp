@@ -43,9 +43,9 @@ std::string codeVersion(const core::io::H5File& f)
     return f.hasAttribute("/", "code_version") ? f.stringAttribute("/", "code_version") : "unknown";
 }
 
-// The system of a file, from its particles (both programs write /particles/all/radius and the
+// The system of a file, from its particles (every program writes /particles/all/radius and the
 // H5MD box; a run started from packing.from has no /prepared or /packing of its own): N and
-// φ = Σ 4πr³/3 / det(edges) of the first snapshot, one definition for both sides.
+// φ = Σ 4πr³/3 / det(edges) of the first snapshot, one definition for all sides.
 struct SystemSize {
     core::Index particles;
     double phi;
@@ -53,13 +53,20 @@ struct SystemSize {
 
 SystemSize systemSize(const core::io::H5File& f, const std::string& path)
 {
-    for (const char* object : {"/particles/all/radius", "/particles/all/box/edges/value"})
-        if (!f.hasObject(object)) throw core::InputError(path + ": missing " + object + " (the system's size)");
+    if (!f.hasObject("/particles/all/radius")) throw core::InputError(path + ": missing /particles/all/radius (the system's size)");
     const std::vector<double> radius = f.readDoubles("/particles/all/radius").values;
-    const std::vector<double> e = f.readDoubles("/particles/all/box/edges/value").values;
-    if (e.size() < 9) throw core::InputError(path + ": /particles/all/box/edges/value holds no 3x3 frame");
-    const double volume = std::abs(e[0] * (e[4] * e[8] - e[5] * e[7]) - e[1] * (e[3] * e[8] - e[5] * e[6]) +
-                                   e[2] * (e[3] * e[7] - e[4] * e[6]));
+    double volume = 0.0;
+    const std::vector<double> e = f.hasObject("/particles/all/box/edges/value") ? f.readDoubles("/particles/all/box/edges/value").values
+                                                                                : std::vector<double>{};
+    if (e.size() >= 9) {
+        volume = std::abs(e[0] * (e[4] * e[8] - e[5] * e[7]) - e[1] * (e[3] * e[8] - e[5] * e[6]) + e[2] * (e[3] * e[7] - e[4] * e[6]));
+    } else if (f.hasObject("/prepared/box_length")) {
+        // replica_exchange writes no snapshot: its box is the prepared packing's (fixed volume).
+        const std::vector<double> l = f.readDoubles("/prepared/box_length").values;
+        volume = l.at(0) * l.at(1) * l.at(2);
+    } else {
+        throw core::InputError(path + ": neither a frame of /particles/all/box/edges/value nor /prepared/box_length (the system's size)");
+    }
     double spheres = 0.0;
     for (double r : radius) spheres += 4.0 / 3.0 * std::numbers::pi * r * r * r;
     return {static_cast<core::Index>(radius.size()), spheres / volume};

@@ -20,10 +20,10 @@ system=(--particles.count 64 --packing.phi 0.68 --contact.friction 0)
 "$shear" "${system[@]}" --run.stages prepare --out prep.h5 > prep.log || fail "prepare failed"
 "$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.004 --output.samples 40 \
     --measure.probe-force 1e-3 --measure.inherent-every 2 --out shear.h5 > shear.log || fail "shear run failed"
-ladder=(--packing.from prep.h5 --ladder.temperatures "1 1.5 2.2" --ladder.swap-every 20 --measure.sample-every 20)
+ladder=(--packing.from prep.h5 --ladder.temperatures "1 1.05 1.1" --ladder.swap-every 20 --measure.sample-every 20)
 "$exchange" "${ladder[@]}" --run.steps 2000 --measure.quench-every 100 --ladder.start hot --ladder.hot-steps 200 \
     --sampler.seed 1 --out hot.h5 > hot.log || fail "hot-start run failed: $(tail -3 hot.log)"
-"$exchange" "${ladder[@]}" --run.steps 500 --measure.quench-every 25 --ladder.start hot --ladder.hot-steps 200 \
+"$exchange" "${ladder[@]}" --run.steps 500 --measure.quench-every 20 --ladder.start hot --ladder.hot-steps 200 \
     --sampler.seed 2 --out shorter.h5 > shorter.log || fail "shorter run failed: $(tail -3 shorter.log)"
 "$exchange" "${ladder[@]}" --run.steps 2000 --measure.quench-every 100 --sampler.seed 3 --out cold.h5 > cold.log \
     || fail "cold-start run failed: $(tail -3 cold.log)"
