@@ -17,3 +17,8 @@ grantherm_set_warnings(anneal_series)
 add_executable(anneal_ladder anneal_ladder.cpp)
 target_link_libraries(anneal_ladder PRIVATE grantherm::core)
 grantherm_set_warnings(anneal_ladder)
+
+# enumerate_stationary: the stationary points of E for a few spheres in a tiny cube (all images).
+add_executable(enumerate_stationary enumerate_stationary.cpp enumeration_output.cpp)
+target_link_libraries(enumerate_stationary PRIVATE grantherm::core Boost::program_options)
+grantherm_set_warnings(enumerate_stationary)

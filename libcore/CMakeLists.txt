@@ -30,6 +30,9 @@ add_library(core STATIC
   src/minimize/inherent_structure.cpp
   src/minimize/stationary_point.cpp
   src/edwards/end_state.cpp
+  src/enumerate/cubic_symmetry.cpp
+  src/enumerate/stationary_catalogue.cpp
+  src/enumerate/stationary_enumeration.cpp
 )
 add_library(grantherm::core ALIAS core)
 target_include_directories(core PUBLIC

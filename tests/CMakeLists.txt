@@ -29,6 +29,7 @@ add_executable(unit_tests
   unit/ergodicity_test_test.cpp
   unit/inherent_structure_test.cpp
   unit/stationary_point_test.cpp
+  unit/all_images_landscape_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib GTest::gtest_main GSL::gsl HDF5::HDF5)

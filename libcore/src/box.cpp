@@ -71,4 +71,29 @@ void Box::wrap(Vec3& r, Vec3i& image) const
     }
 }
 
+void Box::imageSeparations(const Vec3& ri, const Vec3& rj, double range, std::vector<PairImage>& out) const
+{
+    out.clear();
+    const Vec3 d0 = ri - rj;
+    const double rangeSquared = range * range;
+    // Cell rows n_y whose |d_y| < range; in each, the x shift n_y·offset moves the x window.
+    const int nyLow = static_cast<int>(std::ceil((d0.y() - range) / length_.y()));
+    const int nyHigh = static_cast<int>(std::floor((d0.y() + range) / length_.y()));
+    const int nzLow = static_cast<int>(std::ceil((d0.z() - range) / length_.z()));
+    const int nzHigh = static_cast<int>(std::floor((d0.z() + range) / length_.z()));
+    for (int ny = nyLow; ny <= nyHigh; ++ny) {
+        const double dy = d0.y() - ny * length_.y();
+        const double dx0 = d0.x() - ny * offset_;
+        const int nxLow = static_cast<int>(std::ceil((dx0 - range) / length_.x()));
+        const int nxHigh = static_cast<int>(std::floor((dx0 + range) / length_.x()));
+        for (int nx = nxLow; nx <= nxHigh; ++nx)
+            for (int nz = nzLow; nz <= nzHigh; ++nz) {
+                const Vec3 d(dx0 - nx * length_.x(), dy, d0.z() - nz * length_.z());
+                const double squared = d.squaredNorm();
+                if (squared >= rangeSquared || squared == 0.0) continue;
+                out.push_back({d, ny});
+            }
+    }
+}
+
 } // namespace core

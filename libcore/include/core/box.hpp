@@ -4,6 +4,8 @@
 
 #include "core/types.hpp"
 
+#include <vector>
+
 namespace core {
 
 /// Minimum-image separation of a pair and the number of y-images crossed to reach it.
@@ -74,6 +76,15 @@ public:
             d.z() += length_.z();
         return {d, ny};
     }
+
+    /// Every image separation r_i − image(r_j) shorter than `range`, Lees–Edwards aware: the
+    /// image of j in the cell (n_x, n_y, n_z) is r_j + n_y·(offset, L_y, 0) + n_x L_x x̂ + n_z L_z ẑ.
+    /// Unlike separation() this needs no range < L/2: in a box smaller than twice the contact
+    /// range a pair touches through several images at once and each is one entry (appended to
+    /// `out`, which is cleared first). For i = j the zero separation is left out (self-images
+    /// at non-zero lattice vectors are included). r_i, r_j need not be wrapped.
+    /// @param range > 0 [m]
+    void imageSeparations(const Vec3& ri, const Vec3& rj, double range, std::vector<PairImage>& out) const;
 
     /// Relative peculiar velocity of i and the image of j that `image` describes.
     /// The image of j in the cell n_y above moves faster by n_y γ̇ L_y; in the peculiar frame this

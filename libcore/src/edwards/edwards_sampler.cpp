@@ -12,8 +12,8 @@ namespace core::edwards {
 EdwardsSampler::EdwardsSampler(ParticleSystem particles, Box box, contact::Hertz hertz, SamplerParams params)
     : particles_(std::move(particles)), box_(box), hertz_(hertz), params_(params), neighbors_(params.skin)
 {
-    if (!(params_.jammedCoefficient > 0.0) || !std::isfinite(params_.jammedCoefficient))
-        throw InputError("sampler: c_J = " + std::to_string(params_.jammedCoefficient) + " m/N; it must be > 0");
+    if (!(params_.jammedCoefficient >= 0.0) || !std::isfinite(params_.jammedCoefficient))
+        throw InputError("sampler: c_J = " + std::to_string(params_.jammedCoefficient) + " m/N; it must be >= 0");
 }
 
 EdwardsSampler::EdwardsSampler(ParticleSystem particles, Box box, contact::Hertz hertz, SamplerParams params,
@@ -101,8 +101,12 @@ void EdwardsSampler::recheckTimeStep(double energyWeightAhead)
 
 void EdwardsSampler::computeLandscape()
 {
-    if (neighbors_.needsRebuild(particles_, box_)) neighbors_.build(particles_, box_);
-    evaluateLandscape(hertz_, particles_, box_, neighbors_, params_.jammedCoefficient, landscape_);
+    if (params_.allImages) {
+        evaluateLandscapeAllImages(hertz_, particles_, box_, params_.jammedCoefficient, landscape_);
+    } else {
+        if (neighbors_.needsRebuild(particles_, box_)) neighbors_.build(particles_, box_);
+        evaluateLandscape(hertz_, particles_, box_, neighbors_, params_.jammedCoefficient, landscape_);
+    }
     if (!std::isfinite(landscape_.energy) || !std::isfinite(landscape_.jammedEnergy)) {
         std::ostringstream msg;
         msg << "step " << step_ << ": E = " << landscape_.energy << " J, E_J = " << landscape_.jammedEnergy

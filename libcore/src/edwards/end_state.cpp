@@ -36,11 +36,16 @@ struct LandscapeAt {
     Box box;
     neighbor::NeighborList list;
     double jammedCoefficient;
+    bool allImages = false;
 
     const Landscape& operator()(const Eigen::VectorXd& x, Landscape& l)
     {
         particles.position = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, particles.size());
         integrate::wrapAll(particles, box);
+        if (allImages) {
+            evaluateLandscapeAllImages(hertz, particles, box, jammedCoefficient, l);
+            return l;
+        }
         if (list.builds() == 0 || list.needsRebuild(particles, box)) list.build(particles, box);
         evaluateLandscape(hertz, particles, box, list, jammedCoefficient, l);
         return l;
@@ -119,9 +124,10 @@ void jammedModel(LandscapeAt& at, const Eigen::VectorXd& x, const Landscape& l,
 } // namespace
 
 minimize::DenseLandscape hertzDenseLandscape(const contact::Hertz& hertz, const ParticleSystem& particles,
-                                             const Box& box, double skin)
+                                             const Box& box, double skin, bool allImages)
 {
-    auto at = std::make_shared<LandscapeAt>(LandscapeAt{hertz, particles, box, neighbor::NeighborList(skin), 1.0});
+    auto at = std::make_shared<LandscapeAt>(
+        LandscapeAt{hertz, particles, box, neighbor::NeighborList(skin), 1.0, allImages});
     auto l = std::make_shared<Landscape>();
     return [at, l](const Eigen::VectorXd& x, Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) {
         (*at)(x, *l);
@@ -136,7 +142,8 @@ EndState classifyEndState(const contact::Hertz& hertz, const ParticleSystem& par
 {
     const Index n = particles.size();
     EndState out;
-    LandscapeAt at{hertz, particles, box, neighbor::NeighborList(params.skin), params.jammedCoefficient};
+    LandscapeAt at{hertz, particles, box, neighbor::NeighborList(params.skin), params.jammedCoefficient,
+                   params.allImages};
     Eigen::VectorXd x = flat(particles.position);
     Landscape l;
     at(x, l);
@@ -165,16 +172,16 @@ EndState classifyEndState(const contact::Hertz& hertz, const ParticleSystem& par
     search.maxIterations = params.newtonIterations;
     if (out.contacts > 0) {
         Eigen::VectorXd y = x;
-        out.nearest = minimize::findStationaryPoint(y, hertzDenseLandscape(hertz, particles, box, params.skin), search);
+        out.nearest = minimize::findStationaryPoint(y, hertzDenseLandscape(hertz, particles, box, params.skin, params.allImages), search);
     }
 
     ParticleSystem quenched = particles;
-    out.inherent = minimize::quenchToMinimum(hertz, quenched, box, params.skin);
+    out.inherent = minimize::quenchToMinimum(hertz, quenched, box, params.skin, 1e-9, 20000, params.allImages);
     if (out.inherent.energy > 0.0) {
-        neighbor::NeighborList list(params.skin);
-        list.build(quenched, box);
         Landscape q;
-        evaluateLandscape(hertz, quenched, box, list, params.jammedCoefficient, q);
+        LandscapeAt atQuenched{hertz, quenched, box, neighbor::NeighborList(params.skin), params.jammedCoefficient,
+                               params.allImages};
+        atQuenched(flat(quenched.position), q);
         const Eigen::VectorXd mu =
             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hessianOfEnergy(q, n), Eigen::EigenvaluesOnly).eigenvalues();
         out.inherentNegativeModes = (mu.array() < -params.negativeTolerance * mu.cwiseAbs().maxCoeff()).count();

@@ -2,42 +2,47 @@
 /// The Edwards landscape: Hertz energy and forces, E_J and its gradient, Hessian products.
 #include "core/edwards/jammed_energy.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace core::edwards {
 
-void evaluateLandscape(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box,
-                       const neighbor::NeighborList& neighbors, double jammedCoefficient, Landscape& out)
+namespace {
+
+void clearLandscape(Index n, Landscape& out)
 {
-    const Index n = particles.size();
     out.force.setZero(3, n);
     out.jammedGradient.setZero(3, n);
     out.contacts.clear();
     out.energy = 0.0;
     out.laplacian = 0.0;
     out.maxStiffness = 0.0;
-    const auto& pairs = neighbors.pairs();
-    const auto& constants = neighbors.constants();
-    for (std::size_t slot = 0; slot < pairs.size(); ++slot) {
-        const neighbor::Pair pair = pairs[slot];
-        const neighbor::PairConstants& pc = constants[slot];
-        const PairImage image = box.separation(particles.position.col(pair.i), particles.position.col(pair.j));
-        const double distanceSquared = image.dr.squaredNorm();
-        if (distanceSquared >= pc.contactDistance * pc.contactDistance) continue;
-        const double distance = std::sqrt(distanceSquared);
-        const double overlap = pc.contactDistance - distance;
-        LandscapeContact c{pair.i, pair.j, image.dr / distance, distance,
-                           -hertz.elasticForce(overlap, pc.effectiveRadius),
-                           hertz.stiffness(overlap, pc.effectiveRadius)};
-        const Vec3 f = -c.firstDerivative * c.normal;
-        out.force.col(pair.i) += f;
-        out.force.col(pair.j) -= f;
-        out.energy += hertz.energy(overlap, pc.effectiveRadius);
-        out.laplacian += 2.0 * (c.secondDerivative + 2.0 * c.firstDerivative / distance);
-        out.maxStiffness = std::max(out.maxStiffness, c.secondDerivative);
-        out.contacts.push_back(c);
-    }
-    // Second pass: needs every F_i complete, hence after the first.
+}
+
+/// Adds the pair (i, image of j) at separation dr = r_i − r_j^image if it overlaps: E, F, ∇²E and
+/// one contact entry. The one per-contact step of both evaluation paths.
+void addPair(const contact::Hertz& hertz, std::int32_t i, std::int32_t j, const Vec3& dr, double contactDistance,
+             double effectiveRadius, Landscape& out)
+{
+    const double distanceSquared = dr.squaredNorm();
+    if (distanceSquared >= contactDistance * contactDistance) return;
+    const double distance = std::sqrt(distanceSquared);
+    const double overlap = contactDistance - distance;
+    LandscapeContact c{i, j, dr / distance, distance, -hertz.elasticForce(overlap, effectiveRadius),
+                       hertz.stiffness(overlap, effectiveRadius)};
+    const Vec3 f = -c.firstDerivative * c.normal;
+    out.force.col(i) += f;
+    out.force.col(j) -= f;
+    out.energy += hertz.energy(overlap, effectiveRadius);
+    out.laplacian += 2.0 * (c.secondDerivative + 2.0 * c.firstDerivative / distance);
+    out.maxStiffness = std::max(out.maxStiffness, c.secondDerivative);
+    out.contacts.push_back(c);
+}
+
+/// Second pass: ∇E_J = −2c_J Σ_j K_kj (F_k − F_j) and E_J; needs every F_i complete.
+void addJammedEnergy(double jammedCoefficient, Landscape& out)
+{
     const double twoC = 2.0 * jammedCoefficient;
     for (const LandscapeContact& c : out.contacts) {
         const Vec3 g = -twoC * c.stiffnessTimes(out.force.col(c.i) - out.force.col(c.j));
@@ -45,6 +50,51 @@ void evaluateLandscape(const contact::Hertz& hertz, const ParticleSystem& partic
         out.jammedGradient.col(c.j) -= g;
     }
     out.jammedEnergy = jammedCoefficient * out.force.squaredNorm();
+}
+
+} // namespace
+
+void evaluateLandscape(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box,
+                       const neighbor::NeighborList& neighbors, double jammedCoefficient, Landscape& out)
+{
+    clearLandscape(particles.size(), out);
+    const auto& pairs = neighbors.pairs();
+    const auto& constants = neighbors.constants();
+    for (std::size_t slot = 0; slot < pairs.size(); ++slot) {
+        const neighbor::Pair pair = pairs[slot];
+        const neighbor::PairConstants& pc = constants[slot];
+        const PairImage image = box.separation(particles.position.col(pair.i), particles.position.col(pair.j));
+        addPair(hertz, pair.i, pair.j, image.dr, pc.contactDistance, pc.effectiveRadius, out);
+    }
+    addJammedEnergy(jammedCoefficient, out);
+}
+
+void evaluateLandscapeAllImages(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box,
+                                double jammedCoefficient, Landscape& out)
+{
+    const Index n = particles.size();
+    clearLandscape(n, out);
+    if (n == 0) return;
+    std::vector<PairImage> images;
+    const double maxRadius = particles.radius.maxCoeff();
+    box.imageSeparations(Vec3::Zero(), Vec3::Zero(), 2.0 * maxRadius, images);
+    if (!images.empty()) {
+        std::ostringstream msg;
+        msg << "all-images landscape: a sphere of radius " << maxRadius << " m overlaps its own image at "
+            << images.front().dr.norm() << " m (box " << box.length().transpose() << " m); the self-energy is not modelled";
+        throw InputError(msg.str());
+    }
+    for (Index i = 0; i < n; ++i)
+        for (Index j = i + 1; j < n; ++j) {
+            const double ri = particles.radius(i), rj = particles.radius(j);
+            const double contactDistance = ri + rj;
+            const double effectiveRadius = ri * rj / contactDistance;
+            box.imageSeparations(particles.position.col(i), particles.position.col(j), contactDistance, images);
+            for (const PairImage& image : images)
+                addPair(hertz, static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), image.dr, contactDistance,
+                        effectiveRadius, out);
+        }
+    addJammedEnergy(jammedCoefficient, out);
 }
 
 void hessianTimes(const Landscape& landscape, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& out)

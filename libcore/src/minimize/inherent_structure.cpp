@@ -10,17 +10,21 @@
 namespace core::minimize {
 
 InherentStructure quenchToMinimum(const contact::Hertz& hertz, ParticleSystem& particles, const Box& box, double skin,
-                                  double relativeTolerance, Index maxSteps)
+                                  double relativeTolerance, Index maxSteps, bool allImages)
 {
     neighbor::NeighborList list(skin);
-    list.build(particles, box);
+    if (!allImages) list.build(particles, box);
     edwards::Landscape l;
     const auto evaluate = [&](Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) {
         particles.position = x;
         integrate::wrapAll(particles, box);
         x = particles.position;
-        if (list.needsRebuild(particles, box)) list.build(particles, box);
-        edwards::evaluateLandscape(hertz, particles, box, list, 1.0, l);
+        if (allImages) {
+            edwards::evaluateLandscapeAllImages(hertz, particles, box, 1.0, l);
+        } else {
+            if (list.needsRebuild(particles, box)) list.build(particles, box);
+            edwards::evaluateLandscape(hertz, particles, box, list, 1.0, l);
+        }
         f = l.force;
         return l.energy;
     };

@@ -40,6 +40,7 @@ struct EndStateParams {
     double skin = 5e-6;              ///< neighbour-list skin [m]
     double jammedCoefficient = 1.0;  ///< c_J [m/N] of E_J
     Index newtonIterations = 60;     ///< cap of the Newton search (each iteration is one dense eigendecomposition)
+    bool allImages = false;          ///< every overlapping image (tiny boxes; see evaluateLandscapeAllImages)
 };
 
 struct EndState {
@@ -84,8 +85,9 @@ EndState classifyEndState(const contact::Hertz& hertz, const ParticleSystem& par
 
 /// The dense landscape of E for the stationary-point search: E, ∇E and the Hessian of the
 /// frictionless Hertz spheres `particles` (radii, species) at coordinates x (flat, unwrapped; each
-/// call wraps a copy and keeps its own neighbour list).
+/// call wraps a copy and keeps its own neighbour list). With `allImages` every overlapping image
+/// counts (evaluateLandscapeAllImages; `skin` unused).
 minimize::DenseLandscape hertzDenseLandscape(const contact::Hertz& hertz, const ParticleSystem& particles,
-                                             const Box& box, double skin);
+                                             const Box& box, double skin, bool allImages = false);
 
 } // namespace core::edwards

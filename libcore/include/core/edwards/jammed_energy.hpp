@@ -55,9 +55,23 @@ struct Landscape {
 /// ∇_k E_J = −2 c_J Σ_j K_kj (F_k − F_j) in one pass over the contacts (the images are those of
 /// the first pass, so pairs across periodic and Lees–Edwards boundaries are handled alike).
 /// Only the elastic part of the Hertz law is used: the landscape has no damping.
-/// @param jammedCoefficient c_J [m/N], > 0
+/// @param jammedCoefficient c_J [m/N], ≥ 0
 void evaluateLandscape(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box,
                        const neighbor::NeighborList& neighbors, double jammedCoefficient, Landscape& out);
+
+/// The same landscape summed over every overlapping image of every pair (Box::imageSeparations),
+/// for boxes smaller than twice the contact range, where a pair touches through two images at
+/// once and the minimum image of evaluateLandscape() gives a different, kinked E. Each contacting
+/// image is one entry of `contacts` (so hessianTimes, hessianOfEnergy and ∇E_J need no change),
+/// with j's index: a particle's force sums over all images of its partners.
+/// Relation to the production path: the neighbour list keeps one (the minimum) image per pair and
+/// requires min L > 2(R_i + R_j + skin); in such a box no pair has a second image within contact,
+/// so both give the same contacts, E, F, H and ∇E_J up to the order of summation (unit test
+/// AllImagesLandscape.MatchesNeighbourListOnLargeBox). Cost O(N² · images): tiny boxes only.
+/// @pre no sphere overlaps its own image (shortest lattice vector > 2 R_max), else InputError
+/// @param jammedCoefficient c_J [m/N], ≥ 0
+void evaluateLandscapeAllImages(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box,
+                                double jammedCoefficient, Landscape& out);
 
 /// out = H v, H the Hessian of E (H_ij = −K_ij, H_ii = Σ_j K_ij), from the contacts of `landscape`.
 void hessianTimes(const Landscape& landscape, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& out);

@@ -25,8 +25,9 @@ struct InherentStructure {
 
 /// Quenches E with FIRE from `particles` (positions; velocities ignored) to
 /// max_i |F_i| < relativeTolerance · ⟨F_n⟩; on return `particles` holds the minimum.
-/// Only the elastic Hertz part is used: no damping, no friction.
+/// Only the elastic Hertz part is used: no damping, no friction. With `allImages` E sums over every
+/// overlapping image (edwards::evaluateLandscapeAllImages; tiny boxes, `skin` unused).
 InherentStructure quenchToMinimum(const contact::Hertz& hertz, ParticleSystem& particles, const Box& box, double skin,
-                                  double relativeTolerance = 1e-9, Index maxSteps = 20000);
+                                  double relativeTolerance = 1e-9, Index maxSteps = 20000, bool allImages = false);
 
 } // namespace core::minimize

@@ -16,6 +16,7 @@ enum class StreamId : std::uint32_t {
     InitialVelocity, ///< thermal initial velocities
     Langevin,        ///< BAOAB O-step noise
     Charges,         ///< ±1 charges of the mobility probe
+    StationaryStarts, ///< random starts of the stationary-point enumeration
     Test = 99,       ///< reserved for tests
 };
 

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+/// enumerate_stationary: every stationary point of E for a few Hertz spheres in a tiny periodic
+/// cube (all images), from random-start Newton searches; an HDF5 catalogue and a text table.
+#include "enumeration_output.hpp"
+
+#include "core/enumerate/stationary_enumeration.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <iostream>
+
+namespace po = boost::program_options;
+
+int main(int argc, char** argv)
+{
+    try {
+        enumerate_stationary::Config c;
+        po::options_description d("enumerate_stationary options");
+        d.add_options()("help", "this text")
+            ("out", po::value(&c.out)->required(), "HDF5 catalogue (FILE.h5); the text table goes to FILE.txt")
+            ("system.large-count", po::value(&c.system.largeCount)->default_value(c.system.largeCount), "large spheres (>= 1)")
+            ("system.small-count", po::value(&c.system.smallCount)->default_value(c.system.smallCount), "small spheres (>= 0)")
+            ("system.large-radius", po::value(&c.system.largeRadius)->default_value(c.system.largeRadius), "R_L [m]")
+            ("system.size-ratio", po::value(&c.system.sizeRatio)->default_value(c.system.sizeRatio), "R_S/R_L in (0, 1]")
+            ("system.phi", po::value(&c.system.phi)->default_value(c.system.phi), "volume fraction in (0, 1)")
+            ("enumerate.searches", po::value(&c.enumeration.searches)->default_value(c.enumeration.searches), "Newton searches (>= 1)")
+            ("enumerate.seed", po::value(&c.enumeration.seed)->default_value(c.enumeration.seed), "seed of the random starts")
+            ("enumerate.raw-fraction", po::value(&c.enumeration.rawFraction)->default_value(c.enumeration.rawFraction),
+             "share of starts not relaxed by FIRE first, [0, 1]")
+            ("enumerate.max-relax-steps", po::value(&c.enumeration.maxRelaxSteps)->default_value(c.enumeration.maxRelaxSteps),
+             "FIRE steps of a relaxed start, log-uniform in [1, this]")
+            ("enumerate.zero-mode-tolerance", po::value(&c.enumeration.zeroModeTolerance)->default_value(c.enumeration.zeroModeTolerance),
+             "|lambda| <= this max|lambda| is a zero mode")
+            ("weights.temperatures", po::value(&c.temperatures)->multitoken(), "T [J] for the table of weighted <E>");
+        po::variables_map vm;
+        po::store(po::parse_command_line(argc, argv, d), vm);
+        if (vm.count("help")) {
+            std::cout << "usage: enumerate_stationary --out FILE.h5 [--section.key value ...]\n" << d << "\n";
+            return 0;
+        }
+        po::notify(vm);
+        const core::contact::Material glass;
+        const auto system = core::enumerate::makeSmallSystem(c.system, glass);
+        std::cout << "enumerate_stationary: " << system.particles.size() << " spheres in a cube of "
+                  << system.box.length().x() / c.system.largeRadius << " R_L, " << c.enumeration.searches << " searches\n";
+        const auto result = core::enumerate::enumerateStationaryPoints(
+            system, c.enumeration, [&](core::Index k, const core::enumerate::Enumeration& e) {
+                if ((k + 1) % 1000 == 0)
+                    std::cout << "  " << k + 1 << " searches: " << e.catalogue.records().size() << " classes\n" << std::flush;
+            });
+        if (result.catalogue.records().empty())
+            throw core::InputError("no stationary point with contacts was found in " +
+                                   std::to_string(c.enumeration.searches) + " searches (is the packing jammed at this phi?)");
+        enumerate_stationary::writeCatalogue(c, system, result);
+        std::cout << "enumerate_stationary: " << result.catalogue.records().size() << " classes written to " << c.out << "\n";
+        return 0;
+    } catch (const po::error& e) {
+        std::cerr << "enumerate_stationary: error: " << e.what() << "\n";
+        return 2;
+    } catch (const core::InputError& e) {
+        std::cerr << "enumerate_stationary: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "enumerate_stationary: internal error: " << e.what() << "\n";
+        return 1;
+    }
+}
