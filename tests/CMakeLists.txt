@@ -49,12 +49,21 @@ add_executable(physics_tests
   physics/fdr_fluid_test.cpp
   physics/edwards_sampler_test.cpp
   physics/edwards_toy_test.cpp
+  physics/small_box_ensembles_test.cpp
 )
 target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
 target_compile_definitions(physics_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(physics_tests)
 gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# validation: slow statistical studies with tighter bounds (minutes); label validation, not run by CI.
+add_executable(validation_tests validation/small_box_validation_test.cpp)
+target_include_directories(validation_tests PRIVATE support)
+target_link_libraries(validation_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
+target_compile_definitions(validation_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+grantherm_set_warnings(validation_tests)
+gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 3600 DISCOVERY_TIMEOUT 60)
 
 # cli: shear_md as a program — bad inputs (exit code 2, message, no output) and kill -9 + resume.
 add_test(NAME cli.bad_inputs

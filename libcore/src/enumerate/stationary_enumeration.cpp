@@ -93,7 +93,7 @@ Enumeration enumerateStationaryPoints(const SmallSystem& system, const Enumerati
     Enumeration out{StationaryCatalogue(system.box, system.species, cp), {}, 0, 0, 0, 0};
     random::RandomStream rng(params.seed, random::StreamId::StationaryStarts);
     const minimize::DenseLandscape landscape =
-        edwards::hertzDenseLandscape(system.hertz, system.particles, system.box, 0.0, true);
+        edwards::hertzDenseLandscape(system.hertz, system.particles, system.box, 1e-6, true); // skin unused with all images
     minimize::StationaryPointParams search;
     search.maxDisplacement = 0.1 * system.particles.radius.minCoeff();
     search.zeroModeTolerance = params.zeroModeTolerance;
@@ -105,7 +105,7 @@ Enumeration enumerateStationaryPoints(const SmallSystem& system, const Enumerati
             for (int a = 0; a < 3; ++a) start.position(a, p) = length * rng.uniform();
         if (rng.uniform() >= params.rawFraction) {
             const auto steps = static_cast<Index>(std::exp(rng.uniform() * std::log(static_cast<double>(params.maxRelaxSteps))));
-            minimize::quenchToMinimum(system.hertz, start, system.box, 0.0, 1e-9, std::max<Index>(steps, 1), true);
+            minimize::quenchToMinimum(system.hertz, start, system.box, 1e-6, 1e-9, std::max<Index>(steps, 1), true);
         }
         edwards::Landscape l;
         edwards::evaluateLandscapeAllImages(system.hertz, start, system.box, 0.0, l);

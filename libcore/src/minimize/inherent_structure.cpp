@@ -7,6 +7,8 @@
 #include "core/minimize/fire.hpp"
 #include "core/neighbor/neighbor_list.hpp"
 
+#include <cmath>
+
 namespace core::minimize {
 
 InherentStructure quenchToMinimum(const contact::Hertz& hertz, ParticleSystem& particles, const Box& box, double skin,
@@ -40,7 +42,10 @@ InherentStructure quenchToMinimum(const contact::Hertz& hertz, ParticleSystem& p
         return out;
     }
     // Δt from the stiffest mode of E alone, as for the annealing's Δt with a = 1, c_J = 0.
-    const double omega = edwards::maxAngularFrequency(l, particles, 1.0, 0.0);
+    double omega = edwards::maxAngularFrequency(l, particles, 1.0, 0.0);
+    // Far from a minimum (random starts of the stationary-point enumeration) the power iteration
+    // can lock onto a negative mode and return 0; the stiffest contact then sets the scale.
+    if (!(omega > 0.0) || !std::isfinite(omega)) omega = std::sqrt(2.0 * l.maxStiffness * particles.inverseMass.maxCoeff());
     FireParams params;
     params.timeStep = 0.1 / omega;
     params.maxTimeStep = 1.0 / omega;
