@@ -96,6 +96,8 @@ struct AnnealComparison {
     std::vector<double> lowestShare;        ///< share of paths whose nearest stationary point is the lowest minimum
     double predictedEnergy = 0.0;           ///< MK over regular stationary points [J]
     double predictedLowestShare = 0.0;
+    double predictedMinimaEnergy = 0.0;     ///< MK restricted to regular minima [J]
+    double predictedMinimaLowestShare = 0.0;
     double minimumEnds = 0.0, saddleEnds = 0.0, quasiEnds = 0.0, nearEnds = 0.0, unresolvedEnds = 0.0; ///< end-state kinds
     double endOnMinimum = 0.0;              ///< share whose nearest stationary point is a minimum
 };
@@ -117,6 +119,9 @@ inline AnnealComparison compareAnneal(double tStar, int runs, Index steps, doubl
             lowest = static_cast<int>(k);
         }
     out.predictedLowestShare = mk.probability[static_cast<std::size_t>(lowest)];
+    const auto mkMinima = core::enumerate::weighClasses(cat, tStar, core::enumerate::ClassWeight::MakseKurchan, isRegularMinimum);
+    out.predictedMinimaEnergy = mkMinima.meanEnergy;
+    out.predictedMinimaLowestShare = mkMinima.probability[static_cast<std::size_t>(lowest)];
     for (double t = tAuxStart / 10.0; t >= tAuxEnd * 0.999; t /= 10.0) out.checkpoints.push_back(t);
     const std::size_t m = out.checkpoints.size();
     std::vector<std::vector<double>> energies(m);
@@ -148,6 +153,7 @@ inline AnnealComparison compareAnneal(double tStar, int runs, Index steps, doubl
     }
     std::cout << std::setprecision(4) << "MK protocol T* = " << tStar << " J, c_J = " << cJ << " m/N, " << runs << " paths of " << steps
               << " steps: MK prediction <E> = " << out.predictedEnergy << " J, lowest-minimum share " << out.predictedLowestShare
+              << "; MK over minima <E> = " << out.predictedMinimaEnergy << " J, lowest-minimum share " << out.predictedMinimaLowestShare
               << "\n  end states: minimum " << out.minimumEnds << ", saddle " << out.saddleEnds << ", quasi-stationary " << out.quasiEnds
               << ", near-stationary " << out.nearEnds << ", unresolved " << out.unresolvedEnds << "; nearest point a minimum "
               << out.endOnMinimum << "\n";
