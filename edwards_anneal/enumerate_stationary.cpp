@@ -49,7 +49,7 @@ int main(int argc, char** argv)
                     std::cout << "  " << k + 1 << " searches: " << e.catalogue.records().size() << " classes\n" << std::flush;
             });
         if (result.catalogue.records().empty())
-            throw core::InputError("no stationary point with contacts was found in " +
+            throw core::InputError("no jammed stationary point (a sphere with >= 4 contacts) was found in " +
                                    std::to_string(c.enumeration.searches) + " searches (is the packing jammed at this phi?)");
         enumerate_stationary::writeCatalogue(c, system, result);
         std::cout << "enumerate_stationary: " << result.catalogue.records().size() << " classes written to " << c.out << "\n";

@@ -124,7 +124,7 @@ Enumeration enumerateStationaryPoints(const SmallSystem& system, const Enumerati
             } else {
                 StationaryRecord r = describeStationaryPoint(system, Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, n),
                                                              params.zeroModeTolerance);
-                if (r.contacts == 0) {
+                if (r.contacts == 0 || r.rattlers == n) { // no sphere held by 4 contacts: not a jammed state
                     ++out.contactless;
                 } else {
                     ++out.converged;

@@ -65,7 +65,7 @@ struct Enumeration {
     Index converged = 0;   ///< searches that reached a stationary point with contacts
     Index stalled = 0;     ///< ended at a quasi-stationary point (SearchEnd::Stalled)
     Index unfinished = 0;  ///< hit the iteration cap
-    Index contactless = 0; ///< converged to E = 0 (no contact): not a jammed state, not recorded
+    Index contactless = 0; ///< converged to a point without contacts, or where every sphere has < 4 (a touching pair in a dilute box): not a jammed state, not recorded
 };
 
 /// Describes the stationary point at `position` (Hessian spectrum, contacts, rattlers); the
