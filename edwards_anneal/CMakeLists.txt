@@ -33,3 +33,8 @@ grantherm_set_warnings(replica_exchange)
 add_executable(series_statistics series_statistics.cpp)
 target_link_libraries(series_statistics PRIVATE grantherm::core)
 grantherm_set_warnings(series_statistics)
+
+# enumerate_stationary: the stationary points of E for a few spheres in a tiny cube (all images).
+add_executable(enumerate_stationary enumerate_stationary.cpp enumeration_output.cpp)
+target_link_libraries(enumerate_stationary PRIVATE grantherm::core Boost::program_options)
+grantherm_set_warnings(enumerate_stationary)

@@ -30,6 +30,8 @@ add_executable(unit_tests
   unit/convergence_test.cpp
   unit/inherent_structure_test.cpp
   unit/stationary_point_test.cpp
+  unit/all_images_landscape_test.cpp
+  unit/cubic_symmetry_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib GTest::gtest_main GSL::gsl HDF5::HDF5)
@@ -50,6 +52,7 @@ add_executable(physics_tests
   physics/edwards_sampler_test.cpp
   physics/edwards_toy_test.cpp
   physics/replica_exchange_test.cpp
+  physics/small_box_ensembles_test.cpp
 )
 target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
@@ -57,12 +60,13 @@ target_compile_definitions(physics_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_S
 grantherm_set_warnings(physics_tests)
 gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
-# validation: slower, tighter statistical twins of physics tests (minutes); not run by CI.
-add_executable(validation_tests validation/replica_exchange_validation_test.cpp)
+# validation: slower, tighter statistical twins of physics tests (minutes); label validation, not run by CI.
+add_executable(validation_tests validation/replica_exchange_validation_test.cpp validation/small_box_validation_test.cpp)
 target_include_directories(validation_tests PRIVATE support)
-target_link_libraries(validation_tests PRIVATE grantherm::core GTest::gtest_main)
+target_link_libraries(validation_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
+target_compile_definitions(validation_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(validation_tests)
-gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 3600 DISCOVERY_TIMEOUT 60)
 
 # cli: shear_md as a program — bad inputs (exit code 2, message, no output) and kill -9 + resume.
 add_test(NAME cli.bad_inputs
@@ -113,3 +117,9 @@ add_test(NAME workflow.slurm_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/slurm_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/workflow_slurm)
 set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study PROPERTIES LABELS workflow TIMEOUT 600)
+
+# cli: enumerate_stationary — bad inputs (exit code 2, message, no output).
+add_test(NAME cli.enumerate_bad_inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/enumerate_bad_inputs.sh $<TARGET_FILE:enumerate_stationary>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_enumerate_bad)
+set_tests_properties(cli.enumerate_bad_inputs PROPERTIES LABELS cli TIMEOUT 120)

@@ -104,8 +104,12 @@ void EdwardsSampler::recheckTimeStep(double energyWeightAhead)
 
 void EdwardsSampler::computeLandscape()
 {
-    if (neighbors_.needsRebuild(particles_, box_)) neighbors_.build(particles_, box_);
-    evaluateLandscape(hertz_, particles_, box_, neighbors_, params_.jammedCoefficient, landscape_);
+    if (params_.allImages) {
+        evaluateLandscapeAllImages(hertz_, particles_, box_, params_.jammedCoefficient, landscape_);
+    } else {
+        if (neighbors_.needsRebuild(particles_, box_)) neighbors_.build(particles_, box_);
+        evaluateLandscape(hertz_, particles_, box_, neighbors_, params_.jammedCoefficient, landscape_);
+    }
     if (!std::isfinite(landscape_.energy) || !std::isfinite(landscape_.jammedEnergy)) {
         std::ostringstream msg;
         msg << "step " << step_ << ": E = " << landscape_.energy << " J, E_J = " << landscape_.jammedEnergy

@@ -17,6 +17,7 @@ enum class StreamId : std::uint32_t {
     Langevin,        ///< BAOAB O-step noise
     Charges,         ///< ±1 charges of the mobility probe
     ReplicaSwap,     ///< acceptance draws of replica-exchange swaps
+    StationaryStarts, ///< random starts of the stationary-point enumeration
     Test = 99,       ///< reserved for tests
 };
 
