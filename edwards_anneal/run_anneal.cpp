@@ -404,6 +404,10 @@ private:
         classify.negativeTolerance = config_.minimumTolerance;
         classify.skin = config_.skin;
         classify.jammedCoefficient = sampler.jammedCoefficient();
+        // A branch's end is a thermal state the next path starts from: only leaves are classified
+        // (a Newton search from a thermal state is a dozen dense eigendecompositions for nothing).
+        const bool isLeaf = schedule_.isLeaf(path.name);
+        classify.stateOnly = !isLeaf;
         const core::edwards::EndState leaf = core::edwards::classifyEndState(hertz_, sampler.particles(), sampler.box(), classify);
         // How far T_aux had to go: the largest T_aux of the last segment after which E stays within
         // 1e-6 of its final value (relative).
@@ -433,47 +437,49 @@ private:
         put("T_conf_T_aux", heldTAux, "J", "the held T_aux T_conf is measured at");
         put("coordination", leaf.coordination, "1", "Z without rattlers at the end");
         put("rattlers", static_cast<double>(leaf.rattlers), "1", "particles with < 4 contacts (iteratively)");
-        file_->setAttribute(results, "end_state", core::edwards::toString(leaf.kind));
-        put("is_minimum", leaf.kind == core::edwards::EndStateKind::Minimum ? 1.0 : 0.0, "1",
-            "1 if the end state is a minimum of E: max|F| < 1e-6 <F_n> and no Hessian eigenvalue below -tol max|lambda|");
-        put("is_quasi_stationary", leaf.kind == core::edwards::EndStateKind::QuasiStationary ? 1.0 : 0.0, "1",
-            "1 if the end state is a local minimum of E_J with E_J > 0 (not force-balanced; see end_state)");
-        put("hessian_index", static_cast<double>(leaf.spectrum.negativeModes), "1",
-            "Hessian eigenvalues of E below -1e-10 max|lambda| at the end state");
-        put("zero_modes", static_cast<double>(leaf.spectrum.zeroModes), "1",
-            "Hessian eigenvalues within 1e-10 max|lambda| of 0 (3 translations, 3 per rattler)");
-        put("log_det_hessian", leaf.spectrum.logPseudoDeterminant, "ln(N m-1)", "ln|det' H| over the non-zero modes at the end state");
-        put("smallest_nonzero_eigenvalue", leaf.spectrum.smallestNonZero, "N m-1", "min |lambda| over the non-zero modes");
-        put("max_eigenvalue", leaf.spectrum.maxAbs, "N m-1", "max |lambda| of the Hessian of E");
-        put("soft_force_fraction", leaf.softForceFraction, "1",
-            "share of |F|^2 in Hessian modes with |lambda| < 1e-3 max|lambda| (zero modes included)");
-        put("jammed_minimum_fraction", leaf.jammedMinimumFraction, "1",
-            "E_J at the minimum of its local quadratic model (full Hessian of E_J), over E_J");
-        put("jammed_negative_modes", static_cast<double>(leaf.jammedNegativeModes), "1", "negative modes of the Hessian of E_J");
-        const std::string newton = results + "/newton";
-        const auto putNewton = [&](const std::string& name, double v, const char* unit, const std::string& what) {
-            file_->writeDataset(newton + "/" + name, std::span<const double>(&v, 1), {}, unit, what);
-        };
-        putNewton("attempted", leaf.newtonAttempted ? 1.0 : 0.0, "1",
-                  "1 if the search ran (0: the end state is stationary, or a local minimum of |grad E|^2 it cannot leave)");
-        putNewton("converged", leaf.nearest.converged() ? 1.0 : 0.0, "1",
-                  "1 if Newton-Raphson from the end state reached max|F| < 1e-6 <F_n> (a stationary point of any index)");
-        putNewton("iterations", static_cast<double>(leaf.nearest.iterations), "1", "Newton iterations (cap 40)");
-        putNewton("E", leaf.nearest.energy, "J", "E where the Newton search ended");
-        putNewton("max_force", leaf.nearest.maxForce, "N", "max_i |F_i| where it ended");
-        putNewton("distance", leaf.nearest.distance, "m", "|X_end - X_start| over all coordinates");
-        putNewton("max_displacement", leaf.nearest.maxDisplacement, "m", "max_i |r_i,end - r_i,start|");
-        putNewton("hessian_index", static_cast<double>(leaf.nearest.spectrum.negativeModes), "1", "index where it ended");
-        putNewton("zero_modes", static_cast<double>(leaf.nearest.spectrum.zeroModes), "1", "zero modes where it ended");
-        putNewton("log_det_hessian", leaf.nearest.spectrum.logPseudoDeterminant, "ln(N m-1)", "ln|det' H| where it ended");
-        put("E_inherent", leaf.inherent.energy, "J", "E of the inherent structure: the minimum a FIRE quench of E reaches from the end state");
-        put("inherent_negative_modes", static_cast<double>(leaf.inherentNegativeModes), "1",
-            "Hessian eigenvalues below -tol max|lambda| at the inherent structure (0: a minimum)");
-        put("quench_energy_change", (leaf.energy - leaf.inherent.energy) / leaf.energy, "1",
-            "(E_final - E_inherent)/E_final: ~0 when the path ends on a minimum");
-        put("quench_steps", static_cast<double>(leaf.inherent.steps), "1", "FIRE steps to max|F| < 1e-9 <F_n> (20000: not converged)");
-        put("inherent_is_minimum", leaf.inherentIsMinimum ? 1.0 : 0.0, "1",
-            "1 if the FIRE quench converged to max|F| < 1e-9 <F_n> and the Hessian there has no negative mode");
+        if (isLeaf) {
+            file_->setAttribute(results, "end_state", core::edwards::toString(leaf.kind));
+            put("is_minimum", leaf.kind == core::edwards::EndStateKind::Minimum ? 1.0 : 0.0, "1",
+                "1 if the end state is a minimum of E: max|F| < 1e-6 <F_n> and no Hessian eigenvalue below -tol max|lambda|");
+            put("is_quasi_stationary", leaf.kind == core::edwards::EndStateKind::QuasiStationary ? 1.0 : 0.0, "1",
+                "1 if the end state is a local minimum of E_J with E_J > 0 (not force-balanced; see end_state)");
+            put("hessian_index", static_cast<double>(leaf.spectrum.negativeModes), "1",
+                "Hessian eigenvalues of E below -1e-10 max|lambda| at the end state");
+            put("zero_modes", static_cast<double>(leaf.spectrum.zeroModes), "1",
+                "Hessian eigenvalues within 1e-10 max|lambda| of 0 (3 translations, 3 per rattler)");
+            put("log_det_hessian", leaf.spectrum.logPseudoDeterminant, "ln(N m-1)", "ln|det' H| over the non-zero modes at the end state");
+            put("smallest_nonzero_eigenvalue", leaf.spectrum.smallestNonZero, "N m-1", "min |lambda| over the non-zero modes");
+            put("max_eigenvalue", leaf.spectrum.maxAbs, "N m-1", "max |lambda| of the Hessian of E");
+            put("soft_force_fraction", leaf.softForceFraction, "1",
+                "share of |F|^2 in Hessian modes with |lambda| < 1e-3 max|lambda| (zero modes included)");
+            put("jammed_minimum_fraction", leaf.jammedMinimumFraction, "1",
+                "E_J at the minimum of its local quadratic model (full Hessian of E_J), over E_J");
+            put("jammed_negative_modes", static_cast<double>(leaf.jammedNegativeModes), "1", "negative modes of the Hessian of E_J");
+            const std::string newton = results + "/newton";
+            const auto putNewton = [&](const std::string& name, double v, const char* unit, const std::string& what) {
+                file_->writeDataset(newton + "/" + name, std::span<const double>(&v, 1), {}, unit, what);
+            };
+            putNewton("attempted", leaf.newtonAttempted ? 1.0 : 0.0, "1",
+                      "1 if the search ran (0: the end state is stationary, or a local minimum of |grad E|^2 it cannot leave)");
+            putNewton("converged", leaf.nearest.converged() ? 1.0 : 0.0, "1",
+                      "1 if Newton-Raphson from the end state reached max|F| < 1e-6 <F_n> (a stationary point of any index)");
+            putNewton("iterations", static_cast<double>(leaf.nearest.iterations), "1", "Newton iterations (cap 40)");
+            putNewton("E", leaf.nearest.energy, "J", "E where the Newton search ended");
+            putNewton("max_force", leaf.nearest.maxForce, "N", "max_i |F_i| where it ended");
+            putNewton("distance", leaf.nearest.distance, "m", "|X_end - X_start| over all coordinates");
+            putNewton("max_displacement", leaf.nearest.maxDisplacement, "m", "max_i |r_i,end - r_i,start|");
+            putNewton("hessian_index", static_cast<double>(leaf.nearest.spectrum.negativeModes), "1", "index where it ended");
+            putNewton("zero_modes", static_cast<double>(leaf.nearest.spectrum.zeroModes), "1", "zero modes where it ended");
+            putNewton("log_det_hessian", leaf.nearest.spectrum.logPseudoDeterminant, "ln(N m-1)", "ln|det' H| where it ended");
+            put("E_inherent", leaf.inherent.energy, "J", "E of the inherent structure: the minimum a FIRE quench of E reaches from the end state");
+            put("inherent_negative_modes", static_cast<double>(leaf.inherentNegativeModes), "1",
+                "Hessian eigenvalues below -tol max|lambda| at the inherent structure (0: a minimum)");
+            put("quench_energy_change", (leaf.energy - leaf.inherent.energy) / leaf.energy, "1",
+                "(E_final - E_inherent)/E_final: ~0 when the path ends on a minimum");
+            put("quench_steps", static_cast<double>(leaf.inherent.steps), "1", "FIRE steps to max|F| < 1e-9 <F_n> (20000: not converged)");
+            put("inherent_is_minimum", leaf.inherentIsMinimum ? 1.0 : 0.0, "1",
+                "1 if the FIRE quench converged to max|F| < 1e-9 <F_n> and the Hessian there has no negative mode");
+        }
         put("T_aux_settled", settled, "J", "largest T_aux of the last segment after which E stays within 1e-3 of E_final");
         put("T_aux_converged", converged, "J", "largest T_aux of the last segment after which E stays within 1e-6 of E_final");
         file_->setAttribute(results, "leaf", static_cast<std::int64_t>(schedule_.isLeaf(path.name) ? 1 : 0));
@@ -496,8 +502,8 @@ private:
                       << std::setprecision(4) << r.tStar / u << std::setw(18) << std::setprecision(8) << r.leaf_.energy / (n * u)
                       << std::setw(13) << std::setprecision(3) << r.leaf_.jammedEnergy / r.leaf_.energy << std::setw(15)
                       << r.leaf_.maxForce / r.leaf_.meanContactForce << std::setw(7) << std::setprecision(4) << r.leaf_.coordination
-                      << std::setw(6) << r.leaf_.rattlers << std::setw(17) << core::edwards::toString(r.leaf_.kind) << std::setw(10) << std::setprecision(2)
-                      << (r.leaf_.energy - r.leaf_.inherent.energy) / r.leaf_.energy
+                      << std::setw(6) << r.leaf_.rattlers << std::setw(17) << (r.leaf ? core::edwards::toString(r.leaf_.kind) : "-") << std::setw(10) << std::setprecision(2)
+                      << (r.leaf ? (r.leaf_.energy - r.leaf_.inherent.energy) / r.leaf_.energy : NAN)
                       << std::setprecision(4) << r.ratio << " +- " << std::setw(8) << std::setprecision(2) << r.ratioErr
                       << std::setprecision(3) << r.converged / u << std::right << "\n";
             if (r.leaf) {

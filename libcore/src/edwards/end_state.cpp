@@ -159,6 +159,8 @@ EndState classifyEndState(const contact::Hertz& hertz, const ParticleSystem& par
     out.coordination = z.meanContacts;
     out.rattlers = z.rattlers;
 
+    if (params.stateOnly) return out;
+
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigenOfH(hessianOfEnergy(l, n));
     out.spectrum = minimize::splitSpectrum(eigenOfH.eigenvalues(), params.zeroModeTolerance);
     const double negativeThreshold = -params.negativeTolerance * out.spectrum.maxAbs;

@@ -41,6 +41,7 @@ struct EndStateParams {
     double jammedCoefficient = 1.0;  ///< c_J [m/N] of E_J
     Index newtonIterations = 40;     ///< cap of the Newton search (each iteration is one dense eigendecomposition)
     bool allImages = false;          ///< every overlapping image (tiny boxes; see evaluateLandscapeAllImages)
+    bool stateOnly = false;          ///< only the state's own numbers (E, E_J, forces, contacts): no Hessian, Newton or quench, kind Unresolved
 };
 
 struct EndState {
