@@ -3,6 +3,7 @@
 #include "enumeration_output.hpp"
 
 #include "core/io/h5_file.hpp"
+#include "core/version.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -89,7 +90,7 @@ void writeCatalogue(const Config& c, const core::enumerate::SmallSystem& system,
     auto file = core::io::H5File::create(c.out);
     file.setAttribute("/", "schema_version", kSchemaVersion);
     file.setAttribute("/", "program", "enumerate_stationary");
-    file.setAttribute("/", "code_version", GRANTHERM_CODE_VERSION);
+    file.setAttribute("/", "code_version", core::codeVersion());
     file.setAttribute("/", "created_utc", utcNow());
     file.setAttribute("/", "seed", static_cast<std::uint64_t>(c.enumeration.seed));
     file.setAttribute("/config", "system.large-count", static_cast<std::int64_t>(c.system.largeCount));

@@ -315,7 +315,7 @@ TEST(TrunkTable, LeavesOfOneRootShareARowAndAMissingRungIsNaN)
 {
     compare::AnnealInput in;
     in.path = "ladder.h5";
-    in.leaves = {{"T1_s1", 1.0, 10.0, false}, {"T2_s1", 2.0, 20.0, false}, {"T1_s2", 1.0, 11.0, false}};
+    in.leaves = {{"T1_s1", 1.0, 10.0, false, "quasi-stationary"}, {"T2_s1", 2.0, 20.0, false, "quasi-stationary"}, {"T1_s2", 1.0, 11.0, false, "quasi-stationary"}};
     in.leafTrunk = {"ladder.h5:hot_s1", "ladder.h5:hot_s1", "ladder.h5:hot_s2"};
     const std::vector<double> t{1.0, 2.0};
     const TrunkTable table = compare::trunkTable(std::span<const compare::AnnealInput>(&in, 1), t);
