@@ -24,7 +24,7 @@ constexpr const char* kUsage =
     "  --anneal FILE      edwards_anneal output of a T* ladder (several: leaves pooled), or a canonical\n"
     "                     replica_exchange output: the inherent-structure ensemble (with --energy inherent)\n"
     "  --ensemble-blocks N  blocks of each replica_exchange production, the independent trunks (4)\n"
-    "  --anneal-shorter FILE  the same ladder annealed for a shorter time: the report's convergence check\n"
+    "  --anneal-shorter FILE  the same protocol >= 4x cheaper (a shorter ladder, shorter runs): the convergence check\n"
     "  --anneal-heating FILE  the same T* reached by heating (tools/heating_ladder.sh): the hysteresis check\n"
     "  --target-strain S  extrapolate the error bars to a shear run of strain S (the paper-length study)\n"
     "  --target-seeds K   ... and to K seeds per T* (default: as given)\n"
@@ -177,7 +177,7 @@ int main(int argc, char** argv)
                   << compare::nameOf(settings.energy) << " energies; the shear energy lies " << c.shearEnergyPosition
                   << " the ladder's range)"
                   << (convergence && convergence->verdict.outcome == compare::ConvergenceOutcome::NotConverged
-                          ? "; but E(T*) is NOT converged, so this is the verdict of this annealing protocol"
+                          ? "; but E(T*) is NOT converged, so this is the verdict of this protocol at this length"
                           : "")
                   << "\n";
         if (control)

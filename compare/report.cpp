@@ -234,7 +234,24 @@ std::vector<EndStateCount> endStateCounts(const Comparison& c)
 
 /// The convergence section: per T* the ladder against the cheaper protocol and against heating,
 /// the global statistic, the per-T* rule's false-alarm rate against the number of T*, the verdict.
-std::string convergenceText(const ConvergenceAssessment& a, const std::string& leafEnergy, double confidence, bool html)
+/// How the report names the protocols of the convergence check: an annealing ladder's cooling and
+/// heating, or the ensemble's runs from a hot start and from the cold packing.
+struct ProtocolNames {
+    std::string self;    ///< "this ladder" / "these runs"
+    std::string forward; ///< "cooling" / "hot start"
+    std::string reverse; ///< "heating" / "cold start"
+    std::string cost;    ///< how the cost is counted
+};
+
+ProtocolNames protocolNames(bool ensemble)
+{
+    if (ensemble)
+        return {"these runs", "hot start", "cold start", "production replica-steps per trunk (block)"};
+    return {"this ladder", "cooling", "heating", "MD steps of the segments that ramp T* or T_aux, per trunk"};
+}
+
+std::string convergenceText(const ConvergenceAssessment& a, const std::string& leafEnergy, double confidence, bool html,
+                            const ProtocolNames& names)
 {
     const auto paragraph = [&](const std::string& text) { return html ? "<p>" + text + "</p>\n" : text + "\n\n"; };
     const auto bold = [&](const std::string& text) { return html ? "<b>" + text + "</b>" : "**" + text + "**"; };
@@ -243,15 +260,15 @@ std::string convergenceText(const ConvergenceAssessment& a, const std::string& l
     };
     const auto pass = [](const TemperatureShift& s) { return s.testable ? (s.within ? "pass" : "FAIL") : "untested"; };
     std::ostringstream r;
-    std::vector<std::string> header{"T* [J]", leafEnergy + ", this ladder [J] (trunks)"};
+    std::vector<std::string> header{"T* [J]", leafEnergy + ", " + names.self + " [J] (trunks)"};
     if (a.cheaper) {
         header.push_back("cheaper protocol [J] (trunks)");
         header.push_back("this − cheaper [J]");
         header.push_back("within 2σ");
     }
     if (a.heating) {
-        header.push_back("heating [J] (trunks)");
-        header.push_back("cooling − heating [J]");
+        header.push_back(names.reverse + " [J] (trunks)");
+        header.push_back(names.forward + " − " + names.reverse + " [J]");
         header.push_back("within 2σ");
     }
     Table t(header);
@@ -298,7 +315,7 @@ std::string convergenceText(const ConvergenceAssessment& a, const std::string& l
                show(p.pValue, 3) + (p.globalPass ? " (pass)" : " (FAIL)"), show(p.stoufferZ, 3)});
     };
     if (a.cheaper) global("this vs cheaper", *a.cheaper);
-    if (a.heating) global("cooling vs heating", *a.heating);
+    if (a.heating) global(names.forward + " vs " + names.reverse, *a.heating);
     r << g.text(html);
     const ProtocolTest& f = a.cheaper ? *a.cheaper : *a.heating;
     if (!f.ruleFalseAlarm.empty()) {
@@ -307,14 +324,15 @@ std::string convergenceText(const ConvergenceAssessment& a, const std::string& l
             fa.add({std::to_string(k + 1), show(100.0 * f.ruleFalseAlarm[k], 3) + "%", show(100.0 * f.ruleFalseAlarmIfIndependent[k], 3) + "%"});
         r << paragraph("How often the per-T* rule fails with no difference at all, against the number of T* it is applied to (the first "
                        "k of the ladder; from the same permutations, "
-                       + std::string(a.cheaper ? "this vs cheaper" : "cooling vs heating") +
+                       + (a.cheaper ? std::string("this vs cheaper") : names.forward + " vs " + names.reverse) +
                        "): with few trunks a single z has heavier tails than a normal one, and each added T* adds a chance to fail.");
         r << fa.text(html);
     }
     std::ostringstream v;
-    v << "Rule (issue 12): " << leafEnergy << "(T*) counts as converged only when two protocols that differ ≥ 4× in annealing cost agree "
-         "within 2σ at every T*, and heating agrees with cooling; here also the global statistic must pass. Annealing cost "
-         "(MD steps of the segments that ramp T* or T_aux, per trunk) of this ladder over the cheaper one: "
+    v << "Rule: " << leafEnergy << "(T*) counts as converged only when two protocols that differ ≥ 4× in cost agree "
+         "within 2σ at every T*, and the "
+      << names.reverse << " protocol agrees with the " << names.forward
+      << " one; here also the global statistic must pass. Cost (" << names.cost << ") of " << names.self << " over the cheaper protocol: "
       << show(a.costRatio, 3) << "× (" << show(a.totalCostRatio, 3) << "× in all MD steps, holds included). "
       << (a.heating ? "" : "Hysteresis not tested (no --anneal-heating). ") << "Verdict: " << bold(nameOf(a.verdict.outcome)) << ": "
       << a.verdict.reason << ".";
@@ -480,7 +498,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
             const ConvergenceVerdict& cv = ctx.convergence->verdict;
             if (cv.outcome == ConvergenceOutcome::NotConverged)
                 v << " " << bold("But " + leafEnergy + "(T*) is not converged") << " (it " << cv.reason
-                  << "; see below): the verdict is that of this annealing protocol.";
+                  << "; see below): the verdict is that of this protocol at this length.";
             else
                 v << " Convergence of " << leafEnergy << "(T*): " << nameOf(cv.outcome) << " (" << cv.reason << "; see below).";
         }
@@ -549,11 +567,11 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         Table t({"ladder", "X_E [J]", "X_E/T_eff", "⟨E⟩_shear against the ladder", "verdict"});
         t.add({"this one", withError(c.compactivity.value, c.compactivity.standardError), withError(c.ratio.value, c.ratio.standardError),
                c.shearEnergyPosition, c.verdict.outcome});
-        t.add({"annealed for a shorter time", withError(k.compactivity.value, k.compactivity.standardError),
+        t.add({"the cheaper protocol", withError(k.compactivity.value, k.compactivity.standardError),
                withError(k.ratio.value, k.ratio.standardError), k.shearEnergyPosition, k.verdict.outcome});
         r << t.text(html);
     }
-    if (ctx.convergence) r << convergenceText(*ctx.convergence, leafEnergy, c.settings.confidence, html);
+    if (ctx.convergence) r << convergenceText(*ctx.convergence, leafEnergy, c.settings.confidence, html, protocolNames(ensemble));
     if (ctx.control || !ctx.controlNote.empty()) {
         const bool controlInherent = ctx.control && ctx.control->shear.front().energyName == "inherent_energy";
         r << heading(std::string("Control: the same test on ") + (ctx.control ? (controlInherent ? "inherent structures" : "E as sampled") : "the other energy"));

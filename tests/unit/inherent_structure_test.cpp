@@ -4,7 +4,8 @@
 /// also in a Lees–Edwards box whose offset is a lattice vector.
 #include "core/minimize/inherent_structure.hpp"
 
-#include "core/contact/material.hpp"
+#include "crystal_fixture.hpp"
+
 #include "core/integrate/velocity_verlet.hpp"
 
 #include <gtest/gtest.h>
@@ -12,39 +13,6 @@
 #include <random>
 
 namespace {
-
-struct Crystal {
-    core::ParticleSystem particles;
-    core::Box box{core::Vec3::Ones()};
-    core::contact::Hertz hertz{};
-    double latticeEnergy = 0.0; ///< E at the perfect lattice [J]
-};
-
-/// n³ FCC cells of equal spheres (R = 50 µm) whose nearest neighbours overlap by δ₀ = 1% of 2R.
-Crystal compressedFcc(int n, double strainOffset)
-{
-    Crystal c;
-    const double radius = 50e-6;
-    const double overlap = 0.01 * 2.0 * radius;
-    const double neighbour = 2.0 * radius - overlap;
-    const double a = neighbour * std::sqrt(2.0); // cubic lattice constant
-    const int count = 4 * n * n * n;
-    c.particles = core::ParticleSystem(count);
-    c.particles.setSpheres(Eigen::VectorXd::Constant(count, radius), Eigen::VectorXi::Zero(count), 2500.0);
-    const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    int p = 0;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            for (int k = 0; k < n; ++k)
-                for (const auto& b : basis) c.particles.position.col(p++) = a * core::Vec3(i + b[0], j + b[1], k + b[2]);
-    c.box = core::Box(core::Vec3::Constant(n * a));
-    // An offset of one cell along x across the y faces keeps every image on the lattice.
-    c.box.setStrain(strainOffset / n);
-    core::contact::Material glass;
-    c.hertz = core::contact::Hertz{{glass.effectiveModulus(), 0.0}};
-    c.latticeEnergy = 6.0 * count * c.hertz.energy(overlap, radius / 2.0);
-    return c;
-}
 
 void shake(core::ParticleSystem& p, const core::Box& box, double amplitude)
 {
@@ -58,7 +26,7 @@ void shake(core::ParticleSystem& p, const core::Box& box, double amplitude)
 
 TEST(InherentStructure, ShakenCrystalReturnsToTheLatticeEnergy)
 {
-    Crystal c = compressedFcc(2, 0.0);
+    test::Crystal c = test::compressedFcc(2, 0.0);
     shake(c.particles, c.box, 0.5e-6); // half the overlap δ₀ = 1 µm: inside the crystal's basin, E rises ~30%
     const auto r = core::minimize::quenchToMinimum(c.hertz, c.particles, c.box, 10e-6);
     ASSERT_TRUE(r.converged);
@@ -70,7 +38,7 @@ TEST(InherentStructure, ShakenCrystalReturnsToTheLatticeEnergy)
 
 TEST(InherentStructure, QuenchAcrossLeesEdwardsImages)
 {
-    Crystal c = compressedFcc(2, 1.0); // the y faces slide by one cell: the same lattice
+    test::Crystal c = test::compressedFcc(2, 1.0); // the y faces slide by one cell: the same lattice
     shake(c.particles, c.box, 0.5e-6);
     const auto r = core::minimize::quenchToMinimum(c.hertz, c.particles, c.box, 10e-6);
     ASSERT_TRUE(r.converged);
@@ -79,7 +47,7 @@ TEST(InherentStructure, QuenchAcrossLeesEdwardsImages)
 
 TEST(InherentStructure, SeparatedSpheresHaveZeroEnergyAndNeedNoSteps)
 {
-    Crystal c = compressedFcc(2, 0.0);
+    test::Crystal c = test::compressedFcc(2, 0.0);
     c.box = core::Box(core::Vec3::Constant(1.0)); // far apart: no contacts
     for (core::Index i = 0; i < c.particles.size(); ++i) c.particles.position.col(i) = core::Vec3(0.03 * i, 0.5, 0.5);
     const auto r = core::minimize::quenchToMinimum(c.hertz, c.particles, c.box, 10e-6);

@@ -6,7 +6,7 @@
 #include "core/edwards/end_state.hpp"
 #include "core/minimize/stationary_point.hpp"
 
-#include "core/contact/material.hpp"
+#include "crystal_fixture.hpp"
 #include "core/integrate/velocity_verlet.hpp"
 
 #include <gtest/gtest.h>
@@ -98,45 +98,9 @@ TEST(StationaryPoint, StallsAtAMinimumOfTheGradientNormThatIsNoStationaryPoint)
     EXPECT_LT(std::abs(x(1)), 1e-12);
 }
 
-namespace {
-
-/// 2×2×2 FCC cells (32 equal spheres, R = 50 µm) whose nearest neighbours overlap by 1% of 2R:
-/// a minimum of E with 12 contacts per sphere, E = 6N·V(δ₀).
-struct Crystal {
-    core::ParticleSystem particles;
-    core::Box box{core::Vec3::Ones()};
-    core::contact::Hertz hertz{};
-    double latticeEnergy = 0.0;
-};
-
-Crystal compressedFcc()
-{
-    Crystal c;
-    const int n = 2;
-    const double radius = 50e-6;
-    const double overlap = 0.01 * 2.0 * radius;
-    const double a = (2.0 * radius - overlap) * std::sqrt(2.0);
-    const int count = 4 * n * n * n;
-    c.particles = core::ParticleSystem(count);
-    c.particles.setSpheres(Eigen::VectorXd::Constant(count, radius), Eigen::VectorXi::Zero(count), 2500.0);
-    const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    int p = 0;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            for (int k = 0; k < n; ++k)
-                for (const auto& b : basis) c.particles.position.col(p++) = a * core::Vec3(i + b[0], j + b[1], k + b[2]);
-    c.box = core::Box(core::Vec3::Constant(n * a));
-    core::contact::Material glass;
-    c.hertz = core::contact::Hertz{{glass.effectiveModulus(), 0.0}};
-    c.latticeEnergy = 6.0 * count * c.hertz.energy(overlap, radius / 2.0);
-    return c;
-}
-
-} // namespace
-
 TEST(EndState, CompressedCrystalIsAMinimum)
 {
-    const Crystal c = compressedFcc();
+    const test::Crystal c = test::compressedFcc(2);
     core::edwards::EndStateParams params;
     params.skin = 10e-6;
     const auto s = core::edwards::classifyEndState(c.hertz, c.particles, c.box, params);
@@ -151,7 +115,7 @@ TEST(EndState, CompressedCrystalIsAMinimum)
 
 TEST(EndState, ShakenCrystalIsNearTheMinimumAndNewtonReturnsToIt)
 {
-    Crystal c = compressedFcc();
+    test::Crystal c = test::compressedFcc(2);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-0.2e-6, 0.2e-6); // a fifth of the overlap δ₀ = 1 µm
     for (core::Index i = 0; i < c.particles.size(); ++i) c.particles.position.col(i) += core::Vec3(u(rng), u(rng), u(rng));
