@@ -609,7 +609,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
                show(e.effectiveTemperatureError, 2), show(e.compactivityError, 2), show(e.ratioError, 2)});
         r << t.text(html);
     }
-    r << heading(leafEnergy + "(T*) from the ladder");
+    r << heading(leafEnergy + "(T*) from the " + (ensemble ? std::string("ensemble (per block of a run)") : std::string("ladder")));
     Table ladder({"T* [J]", "T*/T_eff", "seeds", leafEnergy + " [J]", "SE [J]"});
     for (const LadderPoint& p : c.ladder)
         ladder.add({show(p.tStar), show(p.tStar / c.effectiveTemperature, 3), std::to_string(p.energies.size()), show(p.energyMean, 6),
@@ -732,7 +732,8 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "       \"leaves.dat\" u 1:(0):(0):(Ptop) w vectors nohead lc rgb \"#c03020\" dt 2 t \"" << leafLabel << " of the leaves\"\n"
       << "  unset object 1\n"
       << "  set output \"energy_curve.\".ext\n"
-      << "  set title \"" << leafLabel << "(T*) from the annealing ladder\"\n"
+      << "  set title \"" << leafLabel << "(T*) from the "
+      << (!c.anneal.empty() && c.anneal.front().program == "replica_exchange" ? "inherent-structure ensemble" : "annealing ladder") << "\"\n"
       << "  set xlabel \"T* [J]\"; set ylabel \"" << leafLabel << " [J]\"; set logscale x; set format x \"%.0e\"; set key bottom right\n"
       << "  set format y \"%.6g\"; set xrange [Xmin:Xmax]; set yrange [Ymin:Ymax]\n"
       << "  set arrow 1 from graph 0, first Emean to graph 1, first Emean nohead lc rgb \"#3060c0\"\n"
