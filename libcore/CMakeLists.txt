@@ -33,6 +33,7 @@ add_library(core STATIC
   src/minimize/stationary_point.cpp
   src/edwards/end_state.cpp
   src/enumerate/cubic_symmetry.cpp
+  src/enumerate/metropolis.cpp
   src/enumerate/stationary_catalogue.cpp
   src/enumerate/stationary_enumeration.cpp
 )

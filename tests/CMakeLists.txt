@@ -32,6 +32,7 @@ add_executable(unit_tests
   unit/stationary_point_test.cpp
   unit/all_images_landscape_test.cpp
   unit/cubic_symmetry_test.cpp
+  unit/metropolis_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib GTest::gtest_main GSL::gsl HDF5::HDF5)

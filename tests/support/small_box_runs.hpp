@@ -6,6 +6,8 @@
 
 #include "core/edwards/edwards_sampler.hpp"
 #include "core/edwards/end_state.hpp"
+#include "core/edwards/replica_exchange.hpp"
+#include "core/enumerate/metropolis.hpp"
 #include "core/enumerate/stationary_catalogue.hpp"
 #include "core/enumerate/stationary_enumeration.hpp"
 #include "core/minimize/inherent_structure.hpp"
@@ -74,8 +76,7 @@ inline core::ParticleSystem quenchedStart(const core::enumerate::SmallSystem& s,
     return p;
 }
 
-/// Occupations of the quenched minima of one canonical Langevin run on E at T (EdwardsSampler with
-/// c_J = 0, T* = T_aux = T, all images).
+/// Occupations of the quenched minima of one run at one T.
 struct InherentRun {
     std::vector<double> counts; ///< per catalogue class
     double meanEnergy = 0.0;    ///< ⟨E_IS⟩ over the quenches of the run [J]
@@ -83,39 +84,84 @@ struct InherentRun {
     Index unidentified = 0;     ///< quenches whose minimum is not in the catalogue
 };
 
-inline InherentRun sampleInherentStructures(const core::enumerate::SmallSystem& s,
-                                            const std::vector<core::enumerate::StationaryRecord>& catalogue,
-                                            double temperature, std::uint64_t seed, Index equilibrationSteps,
-                                            Index quenches, Index stepsBetween)
+/// Quenches (FIRE, all images) a copy of a sample and books its minimum in `run`.
+inline void bookQuench(const core::enumerate::SmallSystem& s, const std::vector<core::enumerate::StationaryRecord>& catalogue,
+                       core::ParticleSystem sample, InherentRun& run)
+{
+    sample.velocity.setZero();
+    const auto is = core::minimize::quenchToMinimum(s.hertz, sample, s.box, 1e-6, 1e-10, 50000, true);
+    ++run.quenches;
+    run.meanEnergy += is.energy;
+    const int k = is.converged ? identify(catalogue, is.energy, 0) : -1;
+    if (k < 0)
+        ++run.unidentified;
+    else
+        run.counts[static_cast<std::size_t>(k)] += 1.0;
+}
+
+/// Occupations of the quenched minima at every rung of one canonical replica-exchange run, the
+/// sampler of the ergodicity test (makeEdwardsReplicas in ExchangeMode::Canonical, all images,
+/// swaps every swapEvery steps): the replica at each rung is quenched every stepsBetween steps.
+inline std::vector<InherentRun> sampleInherentStructures(const core::enumerate::SmallSystem& s,
+                                                         const std::vector<core::enumerate::StationaryRecord>& catalogue,
+                                                         const std::vector<double>& temperatures, std::uint64_t seed,
+                                                         Index equilibrationSteps, Index quenches, Index stepsBetween,
+                                                         Index swapEvery = 50)
 {
     core::edwards::SamplerParams params;
-    params.jammedCoefficient = 0.0;
     params.allImages = true;
-    core::edwards::EdwardsSampler sampler(quenchedStart(s, seed), s.box, s.hertz, params, temperature, temperature);
-    sampler.setNoiseSeed(seed);
-    sampler.recheckTimeStep();
-    const auto advance = [&](Index steps) {
-        for (Index k = 0; k < steps; ++k) {
-            if (sampler.recheckDue()) sampler.recheckTimeStep();
-            sampler.step();
-        }
-    };
-    advance(equilibrationSteps);
-    InherentRun out;
-    out.counts.assign(catalogue.size(), 0.0);
+    core::SimulationState start;
+    start.particles = quenchedStart(s, seed);
+    start.box = s.box;
+    auto replicas = core::edwards::makeEdwardsReplicas(start, s.hertz, params, core::edwards::ExchangeMode::Canonical, 0.0,
+                                                       temperatures, seed);
+    for (auto& r : replicas) r.sampler().recheckTimeStep();
+    core::edwards::ReplicaExchange<core::edwards::EdwardsReplica> exchange(
+        std::move(replicas), core::edwards::ExchangeLadder(temperatures, seed), swapEvery);
+    for (Index k = 0; k < equilibrationSteps; ++k) exchange.step();
+    std::vector<InherentRun> out(temperatures.size());
+    for (auto& run : out) run.counts.assign(catalogue.size(), 0.0);
     for (Index q = 0; q < quenches; ++q) {
-        advance(stepsBetween);
-        core::ParticleSystem copy = sampler.particles();
-        const auto is = core::minimize::quenchToMinimum(s.hertz, copy, s.box, 1e-6, 1e-10, 50000, true);
-        ++out.quenches;
-        out.meanEnergy += is.energy;
-        const int k = is.converged ? identify(catalogue, is.energy, 0) : -1;
-        if (k < 0)
-            ++out.unidentified;
-        else
-            out.counts[static_cast<std::size_t>(k)] += 1.0;
+        for (Index k = 0; k < stepsBetween; ++k) exchange.step();
+        for (std::size_t rung = 0; rung < out.size(); ++rung)
+            bookQuench(s, catalogue, exchange.atRung(static_cast<Index>(rung)).sampler().particles(), out[rung]);
     }
-    out.meanEnergy /= static_cast<double>(quenches);
+    for (auto& run : out) run.meanEnergy /= static_cast<double>(quenches);
+    return out;
+}
+
+/// The same ensemble from the exact reference: Metropolis Monte Carlo of e^{−E/T} (no time step,
+/// no forces), quenched by the same FIRE. Also returns T_conf = ⟨|∇E|²⟩/⟨∇²E⟩ (every 10th sweep),
+/// which equals T for any sampler of e^{−E/T} (physics.md §7.2).
+struct MetropolisRun {
+    InherentRun inherent;
+    double forceSquared = 0.0; ///< Σ|∇E|² over the T_conf samples [N²]
+    double laplacian = 0.0;    ///< Σ∇²E over the same samples [N/m]
+    double acceptance = 0.0;
+};
+
+inline MetropolisRun sampleInherentStructuresMetropolis(const core::enumerate::SmallSystem& s,
+                                                        const std::vector<core::enumerate::StationaryRecord>& catalogue,
+                                                        double temperature, std::uint64_t seed, Index equilibrationSweeps,
+                                                        Index quenches, Index sweepsBetween)
+{
+    core::enumerate::MetropolisSampler mc(s, quenchedStart(s, seed), temperature, seed);
+    mc.equilibrate(equilibrationSweeps);
+    MetropolisRun out;
+    out.inherent.counts.assign(catalogue.size(), 0.0);
+    core::edwards::Landscape l;
+    for (Index q = 0; q < quenches; ++q) {
+        for (Index k = 1; k <= sweepsBetween; ++k) {
+            mc.sweep();
+            if (k % 10 != 0) continue;
+            core::edwards::evaluateLandscapeAllImages(s.hertz, mc.particles(), s.box, 0.0, l);
+            out.forceSquared += l.force.squaredNorm();
+            out.laplacian += l.laplacian;
+        }
+        bookQuench(s, catalogue, mc.particles(), out.inherent);
+    }
+    out.inherent.meanEnergy /= static_cast<double>(quenches);
+    out.acceptance = mc.acceptance();
     return out;
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// The slower, tighter twin of tests/physics/small_box_ensembles_test.cpp (CTest label
-/// validation; CI does not run it): more runs and quenches per temperature, the MK protocol at
+/// validation; CI does not run it): more runs and quenches per temperature for both samplers, the MK protocol at
 /// three T* with 12 paths each over eight decades of T_aux. The tables it prints are the ones the
 /// report quotes.
 #include "small_box_study.hpp"
@@ -9,8 +9,8 @@
 
 namespace {
 
-constexpr int kRuns = 8;
-constexpr core::Index kQuenches = 400;
+constexpr int kRuns = 16;
+constexpr core::Index kQuenches = 200;
 constexpr core::Index kBetween = 1000;
 constexpr core::Index kEquilibration = 20000;
 constexpr double kSigmas = 3.0; ///< two-sided Gaussian bound
@@ -21,21 +21,40 @@ constexpr double kMaxUnresolved = 0.34;
 
 } // namespace
 
-TEST(SmallBoxValidation, InherentStructureEnsembleAgainstHarmonicSuperposition)
+TEST(SmallBoxValidation, InherentStructureEnsembleAgainstExactMetropolisAndHarmonicSuperposition)
 {
-    const auto low = test::compareInherent(1e-5, kRuns, kEquilibration, kQuenches, kBetween);
-    const auto mid = test::compareInherent(1.5e-5, kRuns, kEquilibration, kQuenches, kBetween);
-    const auto high = test::compareInherent(2e-5, kRuns, kEquilibration, kQuenches, kBetween);
-    // At T = 1e-5 J the anharmonic shift of ⟨E_IS⟩ is resolved (last measured 4.3 ± 0.7%, 6.5σ)
-    // and small; where several minima carry weight it is ≈ 25%.
+    test::MetropolisPlan exact;
+    exact.runs = kRuns;
+    exact.quenches = kQuenches;
+    const auto study = test::compareInherent({1e-5, 1.5e-5, 2e-5}, kRuns, kEquilibration, kQuenches, kBetween, exact);
+    // The ergodicity test's sampler (canonical replica exchange) against the exact ensemble. Last
+    // measured (16 + 16 runs of 200 quenches, 60 s): ⟨E_IS⟩ = 7.230(40), 9.843(91), 11.74(9) e-5 J
+    // against Metropolis 7.221(144), 9.798(184), 11.72(12) e-5 J (z = 0.06, 0.22, 0.13); the lowest
+    // minimum's share 0.951(5), 0.648(11), 0.440(11) against 0.953(17), 0.651(22), 0.443(13);
+    // Metropolis T_conf/T = 0.9994(13), 0.9996(12), 1.002(1).
+    for (const auto& c : study) {
+        const double t = c.temperature;
+        EXPECT_LT(std::abs(test::shiftZ(c.meanEnergy, c.energyError, c.exactEnergy, c.exactEnergyError)), kSigmas) << "T = " << t;
+        EXPECT_LT(std::abs(test::shiftZ(c.lowestShare, c.lowestError, c.exactLowestShare, c.exactLowestError)), kSigmas) << "T = " << t;
+        // T_conf: 16-run estimates scatter by ≈ 0.3% (the run-spread error understates it, see the
+        // physics twin); 0.9% is 3 SD of that.
+        EXPECT_NEAR(c.exactConfigurationalTemperature / t, 1.0, 0.009) << "T = " << t;
+    }
+    const auto& low = study[0];
+    const auto& mid = study[1];
+    const auto& high = study[2];
+    // At T = 1e-5 J the anharmonic shift of ⟨E_IS⟩ is resolved (last measured +5.3 ± 0.6%, 9σ) and
+    // small; where several minima carry weight it is 30% and 23% (12σ and 18σ of the exact one).
     EXPECT_GT(low.meanEnergy - low.predictedEnergy, kSigmas * low.energyError);
     EXPECT_LT(low.meanEnergy - low.predictedEnergy, 0.1 * low.predictedEnergy);
     EXPECT_GT(low.lowestShare, 0.9);
+    EXPECT_GT(mid.exactEnergy - mid.predictedEnergy, kSigmas * mid.exactEnergyError);
+    EXPECT_GT(high.exactEnergy - high.predictedEnergy, kSigmas * high.exactEnergyError);
     EXPECT_GT(mid.meanEnergy - mid.predictedEnergy, kSigmas * mid.energyError);
     EXPECT_GT(high.meanEnergy - high.predictedEnergy, kSigmas * high.energyError);
     const auto gap = [](const test::InherentComparison& c) { return std::abs(c.meanEnergy - c.predictedEnergy) / c.predictedEnergy; };
     EXPECT_LT(gap(low), gap(mid));
-    EXPECT_LT(gap(low), gap(high)); // (1.5e-5 and 2e-5 J: 27% and 23%, not ordered)
+    EXPECT_LT(gap(low), gap(high)); // (1.5e-5 and 2e-5 J: 30% and 23%, not ordered)
 }
 
 TEST(SmallBoxValidation, MakseKurchanProtocolAgainstMakseKurchanWeights)

@@ -18,6 +18,7 @@ enum class StreamId : std::uint32_t {
     Charges,         ///< ±1 charges of the mobility probe
     ReplicaSwap,     ///< acceptance draws of replica-exchange swaps
     StationaryStarts, ///< random starts of the stationary-point enumeration
+    Metropolis,      ///< trial moves and acceptance draws of the Metropolis reference sampler
     Test = 99,       ///< reserved for tests
 };
 
