@@ -3,6 +3,7 @@
 #include "shear_md_config.hpp"
 
 #include "core/run/options.hpp"
+#include "core/version.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -168,6 +169,9 @@ void validate(const ShearMdConfig& c)
             throw core::InputError("run.stages = '" + c.stages + "'; allowed: " + keyOf("run.stages").allowed);
     }
     require(c.threads >= 1 && c.threads <= 256, "run.threads", c.threads);
+    if (c.threads > 1 && !core::builtWithOpenMP())
+        throw core::InputError("run.threads = " + std::to_string(c.threads) +
+                               "; this build has no OpenMP, so the only allowed value is 1 (rebuild with OpenMP for threads)");
     require(c.checkpointInterval > 0.0 && std::isfinite(c.checkpointInterval), "run.checkpoint-interval", c.checkpointInterval);
     core::prepare::validate(c.packing);
     core::contact::validate(c.material);

@@ -6,4 +6,13 @@ namespace core {
 
 const char* codeVersion() { return GRANTHERM_CODE_VERSION; }
 
+bool builtWithOpenMP()
+{
+#ifdef _OPENMP
+    return true;
+#else
+    return false;
+#endif
+}
+
 } // namespace core

@@ -28,10 +28,13 @@ TEST(SmallBoxValidation, InherentStructureEnsembleAgainstExactMetropolisAndHarmo
     exact.quenches = kQuenches;
     const auto study = test::compareInherent({1e-5, 1.5e-5, 2e-5}, kRuns, kEquilibration, kQuenches, kBetween, exact);
     // The ergodicity test's sampler (canonical replica exchange) against the exact ensemble. Last
-    // measured (16 + 16 runs of 200 quenches, 60 s): ⟨E_IS⟩ = 7.230(40), 9.843(91), 11.74(9) e-5 J
-    // against Metropolis 7.221(144), 9.798(184), 11.72(12) e-5 J (z = 0.06, 0.22, 0.13); the lowest
-    // minimum's share 0.951(5), 0.648(11), 0.440(11) against 0.953(17), 0.651(22), 0.443(13);
-    // Metropolis T_conf/T = 0.9994(13), 0.9996(12), 1.002(1).
+    // measured (16 + 16 runs of 200 quenches, 66 s): ⟨E_IS⟩ = 7.230(40), 9.843(91), 11.74(9) e-5 J
+    // against Metropolis 7.170(123), 9.584(99), 11.97(11) e-5 J (z = 0.46, 1.93, −1.61); the lowest
+    // minimum's share 0.951(5), 0.648(11), 0.440(11) against 0.958(15), 0.677(13), 0.412(12)
+    // (z = −0.43, −1.78, 1.69); Metropolis T_conf/T = 0.9996, 1.0000, 0.9995. An earlier
+    // Metropolis run (another step adaptation, same seeds) gave 9.798(184) and 11.72(12) e-5 J:
+    // the two references differ by 1.0σ and 1.5σ, so the run-spread errors are about right or
+    // slightly small, and the bounds below are tight.
     for (const auto& c : study) {
         const double t = c.temperature;
         EXPECT_LT(std::abs(test::shiftZ(c.meanEnergy, c.energyError, c.exactEnergy, c.exactEnergyError)), kSigmas) << "T = " << t;

@@ -11,10 +11,6 @@
 #include <cmath>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace core::contact {
 
 /// What one pass over the pairs found. Energy, virial and contact counts are filled only when the
@@ -112,9 +108,10 @@ template <bool kObserve, class Law>
 /// particles.force / particles.torque, using the peculiar velocities stored in `particles` (the
 /// half-step velocities in velocity Verlet). Newton III holds pair by pair.
 ///
-/// With `threads` > 1 (OpenMP), the pairs are split into fixed contiguous ranges, each thread adds
-/// into its own buffer, and the buffers are summed in thread order: the result depends on the
-/// thread count but is reproducible for a given count (restarts stay bit-identical).
+/// With `threads` > 1 (OpenMP), the pairs are split into `threads` fixed contiguous chunks, each
+/// chunk adds into its own buffer, and the buffers are summed in chunk order: the result depends
+/// on the requested thread count but not on how many threads the runtime grants, and is
+/// reproducible for a given count (restarts stay bit-identical).
 /// @param contactPairs when observing and not null, receives every pair in contact, in list order
 template <bool kObserve, class Law>
 ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles, const Box& box,
@@ -137,14 +134,12 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
         buffers->contacts.resize(static_cast<std::size_t>(threads));
         std::vector<ContactSummary> partial(static_cast<std::size_t>(threads));
         std::vector<std::size_t> worst(static_cast<std::size_t>(threads), slots);
-#pragma omp parallel num_threads(threads)
-        {
-#ifdef _OPENMP
-            const int t = omp_get_thread_num();
-#else
-            const int t = 0;
-#endif
-            const auto k = static_cast<std::size_t>(t);
+        // One chunk per requested thread, handed out by the loop: every chunk is done whatever
+        // number of threads the runtime grants (OMP_THREAD_LIMIT, a cluster's CPU set), and the
+        // sum depends on the requested count alone.
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+        for (int chunk = 0; chunk < threads; ++chunk) {
+            const auto k = static_cast<std::size_t>(chunk);
             Eigen::Matrix3Xd& force = buffers->force[k];
             Eigen::Matrix3Xd& torque = buffers->torque[k];
             force.setZero(3, n);
