@@ -23,7 +23,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(GSL REQUIRED)
-find_package(OpenMP COMPONENTS CXX)
+# OFF gives a serial build: programs then refuse run.threads > 1 (exit code 2).
+option(GRANTHERM_OPENMP "Thread the pair loop with OpenMP when the compiler supports it" ON)
+if(GRANTHERM_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
 
 add_subdirectory(libcore)
 add_subdirectory(shear_md)

@@ -8,6 +8,7 @@
 #include "core/integrate/time_step.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/simulation.hpp"
+#include "core/version.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -61,8 +62,13 @@ int main(int argc, char** argv)
     const bool friction = std::string(argv[2]) == "1";
     const long steps = std::atol(argv[3]);
     const double drag = argc > 4 ? std::atof(argv[4]) : 0.0;
+    const int threads = argc > 5 ? std::atoi(argv[5]) : 1;
+    if (threads < 1 || (threads > 1 && !core::builtWithOpenMP())) {
+        std::cerr << "step_timing: threads = " << threads << "; allowed: 1" << (core::builtWithOpenMP() ? " to the cores you have" : " (this build has no OpenMP)") << "\n";
+        return 2;
+    }
 #ifdef _OPENMP
-    omp_set_num_threads(argc > 5 ? std::atoi(argv[5]) : 1);
+    omp_set_num_threads(threads);
 #endif
     // The anchor's material: k_n = 1e4 ↔ E* for ν = 0.2, γ_n = 500 ↔ ζ ≈ 0.21 at the mean overlap.
     core::contact::Material m;

@@ -81,7 +81,10 @@ add_test(NAME cli.stages
 add_test(NAME cli.flow_curves
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/flow_curves.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:flow_curves>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_flow_curves)
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.threads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:step_timing>
+                 ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_threads $<IF:$<BOOL:${OpenMP_CXX_FOUND}>,openmp,serial>)
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves cli.threads PROPERTIES LABELS cli TIMEOUT 300)
 
 # cli: edwards_anneal — bad schedules and inputs (exit code 2, message, no output); kill -9 + resume.
 add_test(NAME cli.anneal_bad_schedules
