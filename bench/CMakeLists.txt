@@ -4,6 +4,11 @@ add_executable(step_timing step_timing.cpp)
 target_link_libraries(step_timing PRIVATE grantherm::core)
 grantherm_set_warnings(step_timing)
 
+# edwards_step: one Edwards sampler step against a plain Hertz step of the same packing.
+add_executable(edwards_step edwards_step.cpp)
+target_link_libraries(edwards_step PRIVATE grantherm::core)
+grantherm_set_warnings(edwards_step)
+
 # kernels: Google Benchmark of the pair loops, the neighbour build and a whole step.
 if(GRANTHERM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

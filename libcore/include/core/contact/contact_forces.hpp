@@ -137,7 +137,9 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
         // One chunk per requested thread, handed out by the loop: every chunk is done whatever
         // number of threads the runtime grants (OMP_THREAD_LIMIT, a cluster's CPU set), and the
         // sum depends on the requested count alone.
+#ifdef _OPENMP
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
+#endif
         for (int chunk = 0; chunk < threads; ++chunk) {
             const auto k = static_cast<std::size_t>(chunk);
             Eigen::Matrix3Xd& force = buffers->force[k];

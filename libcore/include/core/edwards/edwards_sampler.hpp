@@ -83,6 +83,7 @@ public:
     ParticleSystem& particles() { return particles_; }
     const Box& box() const { return box_; }
     const Landscape& landscape() const { return landscape_; }
+    const neighbor::NeighborList& neighbors() const { return neighbors_; }
     double timeStep() const { return dt_; }
     double friction() const { return bath_.friction; }
     double time() const { return time_; }
