@@ -114,6 +114,9 @@ void NeighborList::buildFromCells(const ParticleSystem& particles, const Box& bo
         cellParticles_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[static_cast<std::size_t>(p)])]++)] =
             static_cast<std::int32_t>(p);
 
+    // Every cell is visited at most once per particle (rows dy and layers dz are distinct with ≥ 3
+    // cells per axis; the x window is cut to one period), so no candidate appears twice, and only
+    // the pairs within reach (≈ 8 per particle, against ≈ 40 candidates) need sorting.
     const double range = 2.0 * maxRadius_ + skin_;
     std::vector<std::int32_t> neighbours;
     for (Index i = 0; i < n; ++i) {
@@ -134,8 +137,12 @@ void NeighborList::buildFromCells(const ParticleSystem& particles, const Box& bo
                 shift = -box.offset();
             }
             const double x = ri.x() + shift;
-            const int xFirst = static_cast<int>(std::floor((x - range) / cellWidth.x()));
-            const int xLast = static_cast<int>(std::floor((x + range) / cellWidth.x()));
+            int xFirst = static_cast<int>(std::floor((x - range) / cellWidth.x()));
+            int xLast = static_cast<int>(std::floor((x + range) / cellWidth.x()));
+            if (xLast - xFirst + 1 >= cells.x()) {
+                xFirst = 0;
+                xLast = cells.x() - 1;
+            }
             for (int dz = -1; dz <= 1; ++dz) {
                 const int jz = (cz + dz + cells.z()) % cells.z();
                 for (int jxRaw = xFirst; jxRaw <= xLast; ++jxRaw) {
@@ -143,18 +150,16 @@ void NeighborList::buildFromCells(const ParticleSystem& particles, const Box& bo
                     const int c = cellIndex(jx, jy, jz);
                     for (int k = cellStart_[static_cast<std::size_t>(c)]; k < cellStart_[static_cast<std::size_t>(c) + 1]; ++k) {
                         const std::int32_t j = cellParticles_[static_cast<std::size_t>(k)];
-                        if (j > i) neighbours.push_back(j);
+                        if (j <= i) continue;
+                        const double reach = particles.radius[i] + particles.radius[j] + skin_;
+                        const PairImage image = box.separation(ri, particles.position.col(j));
+                        if (image.dr.squaredNorm() < reach * reach) neighbours.push_back(j);
                     }
                 }
             }
         }
         std::sort(neighbours.begin(), neighbours.end());
-        neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-        for (const std::int32_t j : neighbours) {
-            const double reach = particles.radius[i] + particles.radius[j] + skin_;
-            const PairImage image = box.separation(ri, particles.position.col(j));
-            if (image.dr.squaredNorm() < reach * reach) pairs_.push_back({static_cast<std::int32_t>(i), j});
-        }
+        for (const std::int32_t j : neighbours) pairs_.push_back({static_cast<std::int32_t>(i), j});
     }
 }
 
