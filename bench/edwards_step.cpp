@@ -118,7 +118,7 @@ int main(int argc, char** argv)
             double jammedCoefficient, tStar, tAux;
             std::vector<Cost> sampler, plain;
         };
-        std::vector<Case> cases = {{cJ, tStar, 1e-2 * tStar, {}, {}}, {0.0, 1e-2 * tStar, 1e-2 * tStar, {}, {}}, {0.0, tStar, tStar, {}, {}}};
+        std::vector<Case> cases = {{cJ, tStar, 1e-2 * tStar, {}, {}}, {0.0, 1e-2 * tStar, 1e-2 * tStar, {}, {}}, {0.0, tStar, tStar, {}, {}}, {0.0, 3 * tStar, 3 * tStar, {}, {}}};
         for (int r = 0; r < reps; ++r)
             for (Case& c : cases) {
                 c.sampler.push_back(samplerCost(data, hertz, c.jammedCoefficient, c.tStar, c.tAux, steps));
@@ -131,6 +131,7 @@ int main(int argc, char** argv)
         const Cost makseKurchan = median(cases[0].sampler), plainMakseKurchan = median(cases[0].plain);
         const Cost cold = median(cases[1].sampler), plainCold = median(cases[1].plain);
         const Cost hot = median(cases[2].sampler), plainHot = median(cases[2].plain);
+        const Cost hotter = median(cases[3].sampler), plainHotter = median(cases[3].plain);
         std::cout << "| step | state | ns/(particle step) | vs plain MD, same state | neighbour builds |\n|---|---|---|---|---|\n";
         print("plain velocity Verlet", "Makse-Kurchan end", plainMakseKurchan, plainMakseKurchan);
         print("Edwards sampler, Makse-Kurchan (c_J = 1/<k_n>)", "T_aux = T*/100", makseKurchan, plainMakseKurchan);
@@ -138,6 +139,8 @@ int main(int argc, char** argv)
         print("Edwards sampler, canonical (c_J = 0)", "T = T*/100", cold, plainCold);
         print("plain velocity Verlet", "hot", plainHot, plainHot);
         print("Edwards sampler, canonical (c_J = 0)", "T = T* = 10 E/N", hot, plainHot);
+        print("plain velocity Verlet", "hotter", plainHotter, plainHotter);
+        print("Edwards sampler, canonical (c_J = 0)", "T = 3 T* = 30 E/N", hotter, plainHotter);
     } catch (const std::exception& e) {
         std::cerr << "edwards_step: " << e.what() << "\n";
         return 2;

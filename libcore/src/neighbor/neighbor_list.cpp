@@ -116,11 +116,16 @@ void NeighborList::buildFromCells(const ParticleSystem& particles, const Box& bo
 
     // Every cell is visited at most once per particle (rows dy and layers dz are distinct with ≥ 3
     // cells per axis; the x window is cut to one period), so no candidate appears twice, and only
-    // the pairs within reach (≈ 8 per particle, against ≈ 40 candidates) need sorting.
+    // the pairs within reach (≈ 8 per particle, against ≈ 40 candidates) need sorting. The image of
+    // a candidate is the one its cell stands for (range < L/2: the only one within reach), so the
+    // separation needs no minimum-image folding; a window cut to one period (fewer than 4 cells
+    // along x) leaves the x image open, and there the minimum image is taken.
     const double range = 2.0 * maxRadius_ + skin_;
+    const auto floorDiv = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
     std::vector<std::int32_t> neighbours;
     for (Index i = 0; i < n; ++i) {
         const Vec3 ri = particles.position.col(i);
+        const double radiusI = particles.radius[i];
         const int cy = std::clamp(static_cast<int>(ri.y() / cellWidth.y()), 0, cells.y() - 1);
         const int cz = std::clamp(static_cast<int>(ri.z() / cellWidth.z()), 0, cells.z() - 1);
         neighbours.clear();
@@ -128,32 +133,41 @@ void NeighborList::buildFromCells(const ParticleSystem& particles, const Box& bo
             int jy = cy + dy;
             // A row beyond a y face holds images displaced by ±offset along x: search around
             // x_i ∓ offset in that row (the image of j below sits at x_j − offset).
-            double shift = 0.0;
+            double shift = 0.0, imageY = 0.0;
             if (jy < 0) {
                 jy += cells.y();
                 shift = box.offset();
+                imageY = -L.y();
             } else if (jy >= cells.y()) {
                 jy -= cells.y();
                 shift = -box.offset();
+                imageY = L.y();
             }
             const double x = ri.x() + shift;
             int xFirst = static_cast<int>(std::floor((x - range) / cellWidth.x()));
             int xLast = static_cast<int>(std::floor((x + range) / cellWidth.x()));
-            if (xLast - xFirst + 1 >= cells.x()) {
+            const bool wholeRow = xLast - xFirst + 1 >= cells.x();
+            if (wholeRow) {
                 xFirst = 0;
                 xLast = cells.x() - 1;
             }
             for (int dz = -1; dz <= 1; ++dz) {
                 const int jz = (cz + dz + cells.z()) % cells.z();
+                const double imageZ = floorDiv(cz + dz, cells.z()) * L.z();
                 for (int jxRaw = xFirst; jxRaw <= xLast; ++jxRaw) {
-                    const int jx = ((jxRaw % cells.x()) + cells.x()) % cells.x();
+                    const int wrapsX = floorDiv(jxRaw, cells.x());
+                    const int jx = jxRaw - wrapsX * cells.x();
                     const int c = cellIndex(jx, jy, jz);
-                    for (int k = cellStart_[static_cast<std::size_t>(c)]; k < cellStart_[static_cast<std::size_t>(c) + 1]; ++k) {
+                    // image of j = r_j + (n_x L_x − shift, ±L_y, n_z L_z)
+                    const Vec3 image(wrapsX * L.x() - shift, imageY, imageZ);
+                    // The cell's particles are in ascending order: walk down to the first j ≤ i.
+                    for (int k = cellStart_[static_cast<std::size_t>(c) + 1] - 1; k >= cellStart_[static_cast<std::size_t>(c)]; --k) {
                         const std::int32_t j = cellParticles_[static_cast<std::size_t>(k)];
-                        if (j <= i) continue;
-                        const double reach = particles.radius[i] + particles.radius[j] + skin_;
-                        const PairImage image = box.separation(ri, particles.position.col(j));
-                        if (image.dr.squaredNorm() < reach * reach) neighbours.push_back(j);
+                        if (j <= i) break;
+                        const double reach = radiusI + particles.radius[j] + skin_;
+                        const Vec3 d = wholeRow ? box.separation(ri, particles.position.col(j)).dr
+                                                : Vec3(ri - particles.position.col(j) - image);
+                        if (d.squaredNorm() < reach * reach) neighbours.push_back(j);
                     }
                 }
             }
