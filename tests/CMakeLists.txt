@@ -120,7 +120,8 @@ add_test(NAME workflow.paper_dry_run
 add_test(NAME workflow.slurm_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/slurm_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/workflow_slurm)
-set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study PROPERTIES LABELS workflow TIMEOUT 600)
+add_test(NAME workflow.assertions_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/assertions_selftest.sh)
+set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study workflow.assertions_selftest PROPERTIES LABELS workflow TIMEOUT 600)
 
 # cli: enumerate_stationary — bad inputs (exit code 2, message, no output).
 add_test(NAME cli.enumerate_bad_inputs

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-/// Mindlin tangential spring: stiffness, Coulomb sliding, elastic unloading, tangent-plane rotation.
+/// Mindlin tangential spring: stiffness, Coulomb sliding, elastic unloading, tangent-plane rotation,
+/// and the lever arms R − δ/2 that make spins at the vorticity cancel the flow's rotation.
+#include "core/contact/contact_forces.hpp"
 #include "core/contact/material.hpp"
 #include "core/contact/mindlin.hpp"
 
@@ -88,4 +90,60 @@ TEST(MindlinSpring, HistoryIsTurnedIntoTheNewTangentPlaneKeepingItsLength)
     mindlin.evaluate(sliding(normal, Vec3::Zero()), 1.0, history, 1e-9);
     EXPECT_NEAR(history.displacement.dot(normal), 0.0, 1e-24);
     EXPECT_NEAR(history.displacement.norm(), 2e-9, 2e-9 * kRoundoff);
+}
+
+namespace {
+
+/// |ξ| of a pair of equal glass beads on the stretching axis n = (1, 1, 0)/√2 of the shear flow
+/// u = γ̇ y x̂, at rest in the peculiar frame and spinning at ω ẑ, after `evaluations` passes of the
+/// pair loop (each adds v_t Δt to ξ; the positions do not move) [m].
+double springAfterEvaluations(double spin, double overlap, int evaluations, double shearRate, double dt)
+{
+    using namespace core;
+    const Material glass;
+    const contact::HertzMindlin law{{glass.effectiveModulus(), 0.0}, {glass.effectiveShearModulus(), 0.3}};
+    const Box box(Vec3::Constant(20.0 * kRadius));
+    ParticleSystem p(2);
+    p.setSpheres(Eigen::VectorXd::Constant(2, kRadius), Eigen::VectorXi::Zero(2), glass.density);
+    p.enableRotation();
+    const Vec3 n = Vec3(1.0, 1.0, 0.0).normalized();
+    p.position.col(1) = Vec3::Constant(10.0 * kRadius);
+    p.position.col(0) = p.position.col(1) + (2.0 * kRadius - overlap) * n; // dr = r_0 − r_1 along +n
+    p.angularVelocity.col(0) = p.angularVelocity.col(1) = Vec3(0.0, 0.0, spin);
+    neighbor::NeighborList list(10e-6);
+    list.build(p, box);
+    contact::ContactStoreFor<contact::HertzMindlin> store;
+    store.restore(std::vector<contact::Mindlin::History>(list.pairs().size()));
+    for (int k = 0; k < evaluations; ++k) {
+        p.force.setZero();
+        p.torque.setZero();
+        contact::accumulateContactForces<false>(law, p, box, list, store, shearRate, dt);
+    }
+    return store[0].displacement.norm();
+}
+
+} // namespace
+
+TEST(MindlinLeverArms, SpinsAtTheVorticityLeaveTheSpringUnstretchedOnTheStretchingAxis)
+{
+    // The affine velocity difference γ̇ dr_y x̂ is a strain E·dr plus a rotation Ω × dr, Ω = −γ̇/2 ẑ.
+    // On the stretching axis E·n ∥ n, so only the rotation is tangential. Spins ω = Ω turn the
+    // contact points by n × (a_i + a_j) Ω, which cancels Ω × dr exactly when the lever arms sum to
+    // the centre distance, a_i + a_j = 2R − δ = r: the spring must not grow. Without the spins it
+    // grows by (γ̇/2) r Δt per evaluation; with arms R instead of R − δ/2 the residual would be
+    // (γ̇/2) δ Δt, a fraction δ/r = 1% of that.
+    constexpr double kShearRate = 100.0;  // [1/s]
+    constexpr double kDt = 1e-8;          // [s]
+    constexpr int kEvaluations = 100;
+    const double overlap = 0.01 * 2.0 * kRadius;
+    const double r = 2.0 * kRadius - overlap;
+    const double unspun = springAfterEvaluations(0.0, overlap, kEvaluations, kShearRate, kDt);
+    EXPECT_NEAR(unspun, 0.5 * kShearRate * r * kDt * kEvaluations, 1e-9 * unspun);
+    const double spun = springAfterEvaluations(-0.5 * kShearRate, overlap, kEvaluations, kShearRate, kDt);
+    // Rounding only (≈ 1e-16 of the unspun growth per evaluation), far below the 1e-2 a wrong
+    // lever arm would leave.
+    EXPECT_LT(spun, 1e-9 * unspun);
+    // Spinning the other way doubles the growth: the sign of ω enters as the theory says.
+    const double counter = springAfterEvaluations(0.5 * kShearRate, overlap, kEvaluations, kShearRate, kDt);
+    EXPECT_NEAR(counter, 2.0 * unspun, 1e-9 * unspun);
 }

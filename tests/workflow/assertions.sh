@@ -1,10 +1,20 @@
 # SPDX-License-Identifier: MIT
-# The assertion helper of the workflow tests (sourced): check NAME COMMAND... runs one assertion
+# The assertion helper of the workflow tests (sourced): check NAME CONDITION runs one assertion
 # and prints "ok - NAME" or "FAIL - NAME", counting both in $pass and $fail.
+#   check NAME 'cond1 && cond2'   one argument: evaluated as a whole (compound conditions count)
+#   check NAME cmd arg...         several arguments: run as one command
+# (Written `check NAME [ a ] && [ b ]`, the shell would run `[ b ]` outside check and ignore it:
+# quote compound conditions. tests/workflow/assertions_selftest.sh checks both forms.)
 pass=0
 fail=0
 check() {
     local name=$1
     shift
-    if "$@"; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
+    local ok
+    if [ $# -eq 1 ]; then
+        eval "$1" && ok=1 || ok=0
+    else
+        "$@" && ok=1 || ok=0
+    fi
+    if [ "$ok" -eq 1 ]; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
 }

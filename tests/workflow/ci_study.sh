@@ -38,7 +38,7 @@ for f in $expected; do
 done
 check "16 figures on index.html, PNG and SVG (missing:${missing:- none})" [ -z "$missing" ]
 link=$(grep -o 'href="[^"]*compare_[^"]*/index.html"' "$report/index.html" | head -1 | sed 's/href="//; s/"$//')
-check "the page links the ergodicity report ($link)" [ -n "$link" ] && [ -f "$report/$link" ]
+check "the page links the ergodicity report ($link)" '[ -n "$link" ] && [ -f "$report/$link" ]'
 
 # The table: finite numbers, each equal to its source.
 rows=$(($(wc -l < "$report/table.tsv") - 1))
@@ -59,7 +59,7 @@ while IFS=$'\t' read -r quantity friction phi rate species value error unit sour
     awk -v a="$value" -v b="$truth" 'BEGIN { d = a - b; if (d < 0) d = -d; s = (b < 0 ? -b : b); exit !(b != "" && d <= 1e-8 * s + 1e-300) }' \
         || mismatch="$mismatch [$quantity $friction $rate: $value vs $truth in $source]"
 done < <(tail -n +2 "$report/table.tsv")
-check "$checked table entries equal their HDF5 dataset or summary.json entry${mismatch:+:$mismatch}" [ -z "$mismatch" ] && [ "$checked" -ge 70 ]
+check "$checked table entries equal their HDF5 dataset or summary.json entry${mismatch:+:$mismatch}" '[ -z "$mismatch" ] && [ "$checked" -ge 70 ]'
 
 # Only missing or outdated outputs rerun.
 "${smk[@]}" -n > "$work/dry.log" 2>&1
@@ -82,7 +82,7 @@ for _ in $(seq 200); do [ -f "$work/killed.h5.checkpoint.h5" ] && break; sleep 0
 sleep 0.3
 kill -9 "$pid" 2> /dev/null
 wait "$pid" 2> /dev/null
-check "the killed run left a checkpoint and no output" [ -f "$work/killed.h5.checkpoint.h5" ] && [ ! -f "$work/killed.h5" ]
+check "the killed run left a checkpoint and no output" '[ -f "$work/killed.h5.checkpoint.h5" ] && [ ! -f "$work/killed.h5" ]'
 workflow/scripts/run-point "$work/killed.h5" "$prep" 1e7 -- "$build/shear_md/shear_md" "${point[@]}" > /dev/null 2> "$work/resume.err"
 check "run-point resumes it from the checkpoint" grep -q "resuming from" "$work/resume.err"
 workflow/scripts/run-point "$work/whole.h5" "$prep" 1e7 -- "$build/shear_md/shear_md" "${point[@]}" > /dev/null 2>&1

@@ -33,7 +33,7 @@ awk '
     }
     END { printf "%d %d %d %d %s\n", jobs, ok, total, longest, bad }' "$work/dry.log" > "$work/requests"
 read -r jobs ok total longest bad < "$work/requests"
-check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" [ "$jobs" -eq 793 ] && [ "$ok" -eq "$jobs" ]
+check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" '[ "$jobs" -eq 793 ] && [ "$ok" -eq "$jobs" ]'
 check "the longest request is hours ($((longest / 60)) h)" [ "$longest" -ge 120 ]
 echo "# paper study: 816 jobs, $((total / 60)) core-hours requested (cost.safety included)"
 echo "$pass passed, $fail failed"

@@ -39,7 +39,7 @@ echo "# CI study on the local SLURM: $(( $(date +%s) - start )) s"
 
 ids=$(grep -o "external jobid '[0-9]*'" "$work/run.log" | grep -o '[0-9]\+' | sort -u)
 groups=$(grep -c "Submitted group job" "$work/run.log")
-check "jobs went to SLURM ($(echo $ids | wc -w) sbatch jobs, $groups of them groups of short jobs)" [ -n "$ids" ] && [ "$groups" -ge 1 ]
+check "jobs went to SLURM ($(echo $ids | wc -w) sbatch jobs, $groups of them groups of short jobs)" '[ -n "$ids" ] && [ "$groups" -ge 1 ]'
 completed=0 limits=0
 for id in $ids; do
     info=$(scontrol show job "$id" 2> /dev/null)
@@ -58,12 +58,12 @@ check "two deleted runs rerun as single sbatch jobs (exit code 0; log $work/sing
 singles=$(grep -o "Submitted job [0-9]* with external jobid '[0-9]*'" "$work/single.log" | grep -o "'[0-9]*'" | tr -d "'")
 requests=$(awk '/^rule (shear|anneal):/ { on = 1 } on && /resources:/ { match($0, /runtime=[0-9]+/); r = substr($0, RSTART + 8, RLENGTH - 8); match($0, /mem_mb=[0-9]+/); m = substr($0, RSTART + 7, RLENGTH - 7); print r "min/" m "M"; on = 0 }' "$work/single.log" | sort | tr '\n' ' ')
 granted=$(for id in $singles; do scontrol show job "$id" | awk '{ for (i = 1; i <= NF; ++i) { if ($i ~ /^TimeLimit=/) { split(substr($i, 11), t, ":"); tl = t[1] * 60 + t[2] } if ($i ~ /^MinMemoryNode=/) mem = substr($i, 15) } } END { print tl "min/" mem }'; done | sort | tr '\n' ' ')
-check "their sbatch limits are the rules' requests (requested: $requests; SLURM: $granted)" [ -n "$singles" ] && [ "$requests" = "$granted" ] && [ "$(echo $singles | wc -w)" -eq 2 ]
+check "their sbatch limits are the rules' requests (requested: $requests; SLURM: $granted)" '[ -n "$singles" ] && [ "$requests" = "$granted" ] && [ "$(echo $singles | wc -w)" -eq 2 ]'
 
 table=$work/results/report/table.tsv
 rows=$(($(wc -l < "$table" 2> /dev/null || echo 1) - 1))
 nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/)' "$table" 2> /dev/null | wc -l)
-check "the report's table holds $rows finite fitted numbers" [ "$rows" -ge 80 ] && [ "$nonfinite" -eq 0 ]
+check "the report's table holds $rows finite fitted numbers" '[ "$rows" -ge 80 ] && [ "$nonfinite" -eq 0 ]'
 check "16 figures drawn" [ "$(ls "$work"/results/report/*.png 2> /dev/null | wc -l)" -eq 16 ]
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
