@@ -18,6 +18,10 @@ cost:
   # take up to 10x longer (64 spheres: 6.5 s at frictional 0.5999 against 0.66 s at 0.6623)
   prepare_s: 240
   anneal_s_per_million_steps: 45   # edwards_anneal, N = 200, both cores busy (default study: 33 s; README: 21-80 s)
+  # classification of one leaf's end state (Newton on E, the Hessian of E_J by finite differences
+  # of H: dense, ~N^3), N = 200, both cores busy: 9.3 s in the CI study on the local SLURM (6 leaves,
+  # 56.6 s for 18000 steps), 7 s in the default study (28 leaves, 428 s for 8.5e6 steps)
+  classify_s_per_leaf: 10
   # resident memory: 18 MB peak for 64 spheres, 23 MB for 1000, 26 MB for 1000 with 20 switch-on
   # and 20 ISF replicas (/usr/bin/time); the request is several times that
   mem_base_mb: 100

@@ -10,11 +10,11 @@ fail=0
 check() {
     local name=$1
     shift
-    local ok
+    local passed_
     if [ $# -eq 1 ]; then
-        eval "$1" && ok=1 || ok=0
+        eval "$1" && passed_=1 || passed_=0
     else
-        "$@" && ok=1 || ok=0
+        "$@" && passed_=1 || passed_=0
     fi
-    if [ "$ok" -eq 1 ]; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
+    if [ "$passed_" -eq 1 ]; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
 }

@@ -47,19 +47,24 @@ nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /
 check "every value and error in table.tsv is finite${nonfinite:+ (not: $nonfinite)}" [ -z "$nonfinite" ]
 mismatch=""
 checked=0
+derived=0
+unsourced=""
 while IFS=$'\t' read -r quantity friction phi rate species value error unit source; do
     file=${source%%:*}
     object=${source#*:}
     case "$file" in
     *.h5) truth=$(h5dump -m %.17g -d "$object" "$file" 2> /dev/null | awk '/\(0\):/ { print $2; exit }') ;;
     *.json) truth=$(grep -oE "\"$object\": [-+0-9.eE]+" "$file" | head -1 | awk '{ print $2 }') ;;   # the number, not the unit entry
-    *) continue ;;
+    "inverse-variance mean of "*) derived=$((derived + 1)); continue ;;   # a mean over runs, no single file
+    *) unsourced="$unsourced [$quantity: $source]"; continue ;;
     esac
     checked=$((checked + 1))
     awk -v a="$value" -v b="$truth" 'BEGIN { d = a - b; if (d < 0) d = -d; s = (b < 0 ? -b : b); exit !(b != "" && d <= 1e-8 * s + 1e-300) }' \
         || mismatch="$mismatch [$quantity $friction $rate: $value vs $truth in $source]"
 done < <(tail -n +2 "$report/table.tsv")
-check "$checked table entries equal their HDF5 dataset or summary.json entry${mismatch:+:$mismatch}" '[ -z "$mismatch" ] && [ "$checked" -ge 70 ]'
+# Every row is checked against its file or is a mean over runs (68 + 16 of 84 in the CI study).
+check "$checked table entries equal their HDF5 dataset or summary.json entry, $derived are means over runs${mismatch:+:$mismatch}${unsourced:+; no source:$unsourced}" \
+    '[ -z "$mismatch" ] && [ -z "$unsourced" ] && [ "$((checked + derived))" -eq "$rows" ] && [ "$checked" -ge 60 ]'
 
 # Only missing or outdated outputs rerun.
 "${smk[@]}" -n > "$work/dry.log" 2>&1
