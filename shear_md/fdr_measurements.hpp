@@ -184,7 +184,15 @@ private:
         const int species[] = {observe::kAll, kLarge, kSmall};
         std::cout << "switch-on protocol (" << r.completed() << " realisations, f = " << r.force() << " N):\n";
         if (r.completed() < 2) {
-            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
+            // Asked for and not measured: said on stderr and in the file, never a silent NaN.
+            const std::string reason = std::to_string(r.completed()) +
+                                       " completed realisation(s), at least 2 are needed; lengthen the run (shear.strain)";
+            std::cerr << "shear_md: warning: no switch-on estimate of T_eff: " << reason << "\n";
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            for (const char* name : names) {
+                writeResult(file, std::string(name) + "/T_eff_switch_on", nan, nan, "J", "D_z of the unperturbed run over the switch-on mobility");
+                file.setAttribute(std::string("/results/") + name + "/T_eff_switch_on", "not_measured_because", reason);
+            }
             return;
         }
         for (int k = 0; k < 3; ++k) {
@@ -233,7 +241,15 @@ private:
                   << k * 2.0 * config_.packing.largeRadius << ", f_k = " << r.force() << " N, " << r.completed()
                   << " realisations):\n";
         if (r.completed() < 2) {
-            std::cout << "  too few completed realisations for an estimate; lengthen the run\n";
+            // Asked for and not measured: said on stderr and in the file, never a silent NaN.
+            const std::string reason = std::to_string(r.completed()) +
+                                       " completed realisation(s), at least 2 are needed; lengthen the run (shear.strain)";
+            std::cerr << "shear_md: warning: no ISF estimate of T_eff: " << reason << "\n";
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            for (const char* name : {"all", "large", "small"}) {
+                writeResult(file, std::string(name) + "/T_eff_isf", nan, nan, "J", "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
+                file.setAttribute(std::string("/results/") + name + "/T_eff_isf", "not_measured_because", reason);
+            }
             return;
         }
         const char* names[] = {"all", "large", "small"};
@@ -249,20 +265,25 @@ private:
             const Eigen::VectorXd x = f.segment(first, count);
             double teff = std::numeric_limits<double>::quiet_NaN();
             double teffErr = teff;
+            std::string failure;
             try {
                 // The slope of each realisation against the common F_s; the error from their spread.
                 const Eigen::MatrixXd rows = (k / r.force()) * r.realisations(species[s]).middleCols(first, count);
                 const auto fit = observe::slopeOverRealisations(x, rows, x.minCoeff(), x.maxCoeff());
                 teff = -0.5 / fit.slope;
                 teffErr = std::abs(teff) * fit.slopeError / std::abs(fit.slope);
-            } catch (const InputError&) {
-                // too few points on the late branch
+            } catch (const InputError& error) {
+                // Too few points on the late branch: the reason goes to stderr and the file.
+                failure = error.what();
+                std::cerr << "shear_md: warning: no ISF estimate of T_eff (" << names[s] << "): " << failure << "\n";
             }
             std::cout << "  " << std::left << std::setw(6) << names[s] << std::right << "T_eff (ISF, parametric slope) = "
                       << std::setprecision(4) << teff << " +- " << std::setprecision(2) << teffErr
                       << " J   (F_s(k, t_max) = " << std::setprecision(3) << f[last] << ")\n";
             writeResult(file, std::string(names[s]) + "/T_eff_isf", teff, teffErr, "J",
                         "T_eff from d chi_k / d F_s = -1/(2 T_eff), late branch");
+            if (!failure.empty())
+                file.setAttribute(std::string("/results/") + names[s] + "/T_eff_isf", "not_measured_because", failure);
             const std::string curves = std::string("/curves/") + names[s];
             const io::Shape shape{static_cast<Index>(f.size())};
             const auto span = [](const Eigen::VectorXd& v) { return std::span<const double>(v.data(), static_cast<std::size_t>(v.size())); };

@@ -5,6 +5,7 @@
 #include <gsl/gsl_fit.h>
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace core::observe {
@@ -20,9 +21,13 @@ LinearFit fitLine(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eige
         ys.push_back(y[k]);
         ws.push_back(s > 0.0 && std::isfinite(s) ? 1.0 / (s * s) : 0.0);
     }
-    if (xs.size() < 3)
-        throw InputError("fit window [" + std::to_string(lo) + ", " + std::to_string(hi) + "] holds " +
-                         std::to_string(xs.size()) + " points; at least 3 are needed");
+    if (xs.size() < 3) {
+        // %g, not std::to_string's %f: lag times are ~1e-7 s and printed as 0.000000 otherwise.
+        std::ostringstream msg;
+        msg << "fit window [" << lo << ", " << hi << "] (in the units of x) holds " << xs.size()
+            << " points; at least 3 are needed (a longer run or a smaller measure.fit-from)";
+        throw InputError(msg.str());
+    }
     // Points without an error estimate get the mean weight rather than none.
     double mean = 0.0;
     int counted = 0;
