@@ -6,6 +6,7 @@ add_library(core STATIC
   src/particle_system.cpp
   src/probe_force.cpp
   src/observe/linear_fit.cpp
+  src/observe/error_scaling.cpp
   src/observe/herschel_bulkley.cpp
   src/observe/linear_response.cpp
   src/observe/einstein.cpp

@@ -20,6 +20,7 @@
 #include "core/run/resume_check.hpp"
 #include "core/observe/block_average.hpp"
 #include "core/observe/einstein.hpp"
+#include "core/observe/error_scaling.hpp"
 #include "core/observe/linear_fit.hpp"
 #include "core/observe/self_scattering.hpp"
 #include "core/observe/thermo.hpp"
@@ -36,6 +37,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <sstream>
 
 namespace shear_md {
 
@@ -502,13 +504,6 @@ private:
             time[k] = p.time;
             wall[k] = p.wall;
             strain[k] = p.strain;
-            const auto count = static_cast<std::size_t>(std::llround(p.fraction * static_cast<double>(stress.size())));
-            sxy[k] = sxyErr[k] = nan;
-            if (count >= 20) {
-                const auto e = observe::estimateFromBlocks(std::span<const double>(stress.data(), count), 10);
-                sxy[k] = e.mean;
-                sxyErr[k] = e.standardError;
-            }
             d[k] = p.einstein.diffusion;
             dErr[k] = p.einstein.diffusionError;
             chi[k] = p.einstein.mobility;
@@ -516,18 +511,13 @@ private:
             teff[k] = p.einstein.temperature;
             teffErr[k] = p.einstein.temperatureError;
         }
-        const auto slope = [&](const std::vector<double>& err) {
-            // Least-squares slope of log(err) against log(time) over the finite points.
-            double sx = 0, sy = 0, sxx = 0, sxy2 = 0;
-            int m = 0;
-            for (std::size_t k = 0; k < n; ++k) {
-                if (!(err[k] > 0.0) || !std::isfinite(err[k])) continue;
-                const double x = std::log(time[k]);
-                const double y = std::log(err[k]);
-                sx += x, sy += y, sxx += x * x, sxy2 += x * y, ++m;
-            }
-            return m >= 3 ? (m * sxy2 - sx * sy) / (m * sxx - sx * sx) : nan;
-        };
+        // σ_xy's error on each prefix from 10 blocks (NaN below 20 samples).
+        sxyErr = observe::prefixBlockErrors(stress, fraction, 10);
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto count = static_cast<std::size_t>(std::llround(fraction[k] * static_cast<double>(stress.size())));
+            sxy[k] = std::isfinite(sxyErr[k]) ? observe::estimateFromBlocks(std::span<const double>(stress.data(), count), 10).mean : nan;
+        }
+        const auto slope = [&](const std::vector<double>& err) { return observe::errorScaling(time, err).slope; };
         // The Einstein columns only when something was measured along z.
         const bool measured = std::any_of(d.begin(), d.end(), [](double v) { return std::isfinite(v); });
         std::cout << "error against run time (block errors on growing prefixes):\n"
@@ -542,8 +532,14 @@ private:
                           << std::setprecision(4) << teff[k] << " +- " << std::setprecision(2) << teffErr[k];
             std::cout << "\n";
         }
-        std::cout << "  slope of log(error) vs log(time): sigma_xy " << std::setprecision(3) << slope(sxyErr);
-        if (measured) std::cout << ", D_z " << slope(dErr) << ", chi_z " << slope(chiErr) << ", T_eff " << slope(teffErr);
+        const auto withError = [&](const std::vector<double>& err) {
+            const auto s = observe::errorScaling(time, err);
+            std::ostringstream out;
+            out << std::setprecision(3) << s.slope << " +- " << std::setprecision(2) << s.slopeError;
+            return out.str();
+        };
+        std::cout << "  slope of log(error) vs log(time): sigma_xy " << withError(sxyErr);
+        if (measured) std::cout << ", D_z " << withError(dErr) << ", chi_z " << withError(chiErr) << ", T_eff " << withError(teffErr);
         std::cout << " (-1/2 once the error is statistical; early prefixes hold the start-up transient)\n";
         const io::Shape shape{static_cast<Index>(n)};
         const auto put = [&](const char* name, const std::vector<double>& v, const char* unit, const char* what) {
