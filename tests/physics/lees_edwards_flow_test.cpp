@@ -118,9 +118,18 @@ TEST(SllodKinematics, TangentialHistoryAcrossTheShearBoundaryGrowsWithTheAffineV
 
 namespace {
 
-/// Shears a packing from data/packings at `rateInTau`/τ for `strain` and returns the least-squares
-/// slope of ⟨v_x⟩(y) (8 slabs, the first fifth of the run discarded) divided by the shear rate.
-double profileSlopeOverRate(const char* file, double rateInTau, double strain, double dragInTau)
+/// The measured flow of a sheared packing, as the shear rate's multiple.
+struct ProfileSlopes {
+    double velocity = 0.0;     ///< slope of the lab-frame ⟨v_x⟩(y) over 8 slabs, from the stored velocities
+    double displacement = 0.0; ///< slope of Δx/Δt against ȳ over the particles, from positions alone
+    int particles = 0;         ///< particles in the displacement fit (those that crossed no y face)
+};
+
+/// Shears a packing from data/packings at `rateInTau`/τ for `strain`; the first fifth of the run
+/// is discarded. The velocity slope reads the peculiar velocities plus γ̇y (what the drag acts
+/// on); the displacement slope reads only the unwrapped x positions over the window, so it would
+/// catch a drift that failed to stream the particles with the flow.
+ProfileSlopes profileSlopesOverRate(const char* file, double rateInTau, double strain, double dragInTau)
 {
     const auto glass = test::glass(0.2);
     const auto units = core::io::hertzReducedUnits(1e-4, glass.density, glass.effectiveModulus());
@@ -136,49 +145,91 @@ double profileSlopeOverRate(const char* file, double rateInTau, double strain, d
     constexpr int kBins = 8;
     std::vector<double> profile(kBins, 0.0);
     int samples = 0;
+    Eigen::Matrix3Xd startPosition;
+    Eigen::Matrix3Xi startImage;
+    double startTime = 0.0;
     for (Index s = 1; s <= steps; ++s) {
         sim.step();
+        if (s == steps / 5) {
+            startPosition = sim.particles().position;
+            startImage = sim.particles().image;
+            startTime = sim.time();
+        }
         if (s > steps / 5 && s % 50 == 0) {
             const auto now = core::observe::velocityProfile(sim.particles(), sim.box(), rate, kBins);
             for (int b = 0; b < kBins; ++b) profile[static_cast<std::size_t>(b)] += now[static_cast<std::size_t>(b)];
             ++samples;
         }
     }
+    const auto slopeOf = [](const std::vector<double>& x, const std::vector<double>& y) {
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        const double n = static_cast<double>(x.size());
+        for (std::size_t k = 0; k < x.size(); ++k) {
+            sx += x[k];
+            sy += y[k];
+            sxx += x[k] * x[k];
+            sxy += x[k] * y[k];
+        }
+        return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    };
+    ProfileSlopes out;
     const double height = sim.box().length().y();
-    double sy = 0, sv = 0, syy = 0, syv = 0;
+    std::vector<double> ys, vs;
     for (int b = 0; b < kBins; ++b) {
-        const double y = (b + 0.5) * height / kBins;
-        const double v = profile[static_cast<std::size_t>(b)] / samples;
-        sy += y;
-        sv += v;
-        syy += y * y;
-        syv += y * v;
+        ys.push_back((b + 0.5) * height / kBins);
+        vs.push_back(profile[static_cast<std::size_t>(b)] / samples);
     }
-    return (kBins * syv - sy * sv) / (kBins * syy - sy * sy) / rate;
+    out.velocity = slopeOf(ys, vs) / rate;
+    // Positions alone: a particle that stayed between the y faces moved by Δx (x images unwrapped)
+    // in Δt; in the flow Δx/Δt = γ̇ ȳ plus its non-affine motion.
+    const auto& p = sim.particles();
+    const double elapsed = sim.time() - startTime;
+    ys.clear();
+    vs.clear();
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.image(1, i) != startImage(1, i)) continue;
+        const double dx = p.position(0, i) - startPosition(0, i) + (p.image(0, i) - startImage(0, i)) * sim.box().length().x();
+        ys.push_back(0.5 * (p.position(1, i) + startPosition(1, i)));
+        vs.push_back(dx / elapsed);
+    }
+    out.particles = static_cast<int>(ys.size());
+    out.displacement = slopeOf(ys, vs) / rate;
+    return out;
 }
 
 } // namespace
 
-TEST(LeesEdwardsFlow, EmulsionWithDragHasALinearVelocityProfile)
+TEST(LeesEdwardsFlow, EmulsionWithDragStreamsItsParticlesWithTheImposedProfile)
 {
     // The N = 200 drag system of the anchors (b = 1 m_unit/τ, the mean-field drag −b(v − γ̇y x̂)),
     // at the anchor's rate 1e-3/τ for a strain of 0.1. The drag relaxes non-affine velocities in
-    // m/b ≈ τ/2 ≪ the strain time 1/γ̇ = 1000 τ, so the mean profile must be the imposed one.
-    const double slope = profileSlopeOverRate("sheared_drag_N200_phi0.66.data", 1e-3, 0.1, 1.0);
-    std::cout << "emulsion velocity profile slope / shear rate = " << slope << "\n";
+    // m/b ≈ τ/2 ≪ the strain time 1/γ̇ = 1000 τ, so the velocity profile is the imposed one almost
+    // by construction; the particles' displacements are the independent check.
+    const auto slopes = profileSlopesOverRate("sheared_drag_N200_phi0.66.data", 1e-3, 0.1, 1.0);
+    std::cout << "emulsion: velocity profile slope / shear rate = " << slopes.velocity << ", displacement slope = "
+              << slopes.displacement << " (" << slopes.particles << " particles)\n";
     // Non-affine velocities of ~25 particles per slab averaged over ~1600 samples: a few per cent.
     constexpr double kProfileTolerance = 0.05;
-    EXPECT_NEAR(slope, 1.0, kProfileTolerance);
+    EXPECT_NEAR(slopes.velocity, 1.0, kProfileTolerance);
+    // Δx over a strain of 0.08 against ȳ: the non-affine part of Δx is small against the affine
+    // 0.08·y (last measured: 1.012 over 195 particles, the velocity slope 1.039); a drift without
+    // the streaming term would give 0.
+    constexpr double kDisplacementTolerance = 0.05;
+    EXPECT_NEAR(slopes.displacement, 1.0, kDisplacementTolerance);
+    EXPECT_GT(slopes.particles, 100);
 }
 
-TEST(LeesEdwardsFlow, GranularPackingWithoutDragHasALinearVelocityProfile)
+TEST(LeesEdwardsFlow, GranularPackingWithoutDragHasALinearProfile)
 {
     // The frictionless φ = 0.6623 packing, contact damping only, at 10× the anchor's rate
     // (I ≈ 5e-3) for a strain of 0.2: boundary-driven flow is transmitted through the contacts.
-    const double slope = profileSlopeOverRate("sheared_f0_phi0.6623.data", 1e-2, 0.2, 0.0);
-    std::cout << "granular velocity profile slope / shear rate = " << slope << "\n";
+    const auto slopes = profileSlopesOverRate("sheared_f0_phi0.6623.data", 1e-2, 0.2, 0.0);
+    std::cout << "granular: velocity profile slope / shear rate = " << slopes.velocity << ", displacement slope = "
+              << slopes.displacement << " (" << slopes.particles << " particles)\n";
     // Non-affine rearrangements make the mean profile noisy on a strain of 0.2; 10% still tells a
     // linear profile from a shear band (slope 2 in half the box) or a dead boundary (slope 0).
+    // Last measured: velocity 0.976, displacement 0.971 (988 particles).
     constexpr double kProfileTolerance = 0.10;
-    EXPECT_NEAR(slope, 1.0, kProfileTolerance);
+    EXPECT_NEAR(slopes.velocity, 1.0, kProfileTolerance);
+    EXPECT_NEAR(slopes.displacement, 1.0, kProfileTolerance);
 }
