@@ -86,7 +86,13 @@ add_test(NAME cli.flow_curves
 add_test(NAME cli.threads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:step_timing>
                  ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_threads $<IF:$<BOOL:${OpenMP_CXX_FOUND}>,openmp,serial>)
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves cli.threads PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli.random_kills
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills 3 1)
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves cli.threads cli.random_kills PROPERTIES LABELS cli TIMEOUT 300)
+# The whole set of random kills (20 moments, another seed): label validation, not run by CI.
+add_test(NAME validation.random_kills
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2)
+set_tests_properties(validation.random_kills PROPERTIES LABELS validation TIMEOUT 900)
 
 # cli: edwards_anneal — bad schedules and inputs (exit code 2, message, no output); kill -9 + resume.
 add_test(NAME cli.anneal_bad_schedules
