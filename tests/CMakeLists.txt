@@ -86,13 +86,27 @@ add_test(NAME cli.flow_curves
 add_test(NAME cli.threads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:step_timing>
                  ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_threads $<IF:$<BOOL:${OpenMP_CXX_FOUND}>,openmp,serial>)
+# Random kills from outside (tests/cli/random_kills.sh): 3 seeded moments per program in CI, 20
+# (another seed) under the label validation.
+set(GRANTHERM_KILL_SHEAR $<TARGET_FILE:shear_md> --particles.count 200 --packing.phi 0.66 --contact.friction 0.3
+    --shear.strain 0.01 --output.samples 40 --output.snapshot-strain 0.003 --run.checkpoint-interval 0.2)
+set(GRANTHERM_KILL_ANNEAL $<TARGET_FILE:edwards_anneal> --schedule ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_tree_long.ini
+    --particles.count 64 --packing.phi 0.68 --prepare.compression-time 30 --run.checkpoint-interval 0.2)
 add_test(NAME cli.random_kills
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills 3 1)
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves cli.threads cli.random_kills PROPERTIES LABELS cli TIMEOUT 300)
-# The whole set of random kills (20 moments, another seed): label validation, not run by CI.
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills 3 1
+                 /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})
+add_test(NAME cli.random_kills_anneal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_anneal 3 1
+                 /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.flow_curves cli.threads cli.random_kills
+                     cli.random_kills_anneal PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME validation.random_kills
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2)
-set_tests_properties(validation.random_kills PROPERTIES LABELS validation TIMEOUT 900)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2
+                 /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})
+add_test(NAME validation.random_kills_anneal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills_anneal 20 2
+                 /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
+set_tests_properties(validation.random_kills validation.random_kills_anneal PROPERTIES LABELS validation TIMEOUT 900)
 
 # cli: edwards_anneal — bad schedules and inputs (exit code 2, message, no output); kill -9 + resume.
 add_test(NAME cli.anneal_bad_schedules
