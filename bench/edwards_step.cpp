@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// edwards_step: the cost of one Edwards sampler step against a plain frictionless Hertz MD step of
-/// the same packing (issue target: ≤ 2.5×), one thread each.
+/// the same packing (target: ≤ 2.5×), one thread each.
 ///   edwards_step <file.data> <steps> [repetitions = 3]
-/// Prints a Markdown table: ns per particle-step and the ratio to plain MD from the same state. The sampler
-/// step is EdwardsSampler::step() with its Δt re-checks when due (as a replica or a path takes it):
+/// Prints a Markdown table: ns per particle-step and the ratio to plain MD from the same state.
+/// The sampler step is EdwardsSampler::step() with its Δt re-checks when due (as a replica or a
+/// path takes it):
 /// elastic E and F over the neighbour list, ∇E_J = −2c_J·H·F over the contacts (Makse–Kurchan
 /// only), BAOAB with its Gaussian noise. The plain step is Simulation<FrictionlessHertz> velocity
 /// Verlet, undamped, unsheared, at the sampler's Δt.
