@@ -80,8 +80,9 @@ void wholeStep(benchmark::State& state)
 } // namespace
 
 BENCHMARK(pairLoop<core::contact::FrictionlessHertz>);
+BENCHMARK(pairLoop<core::contact::HertzMindlinRescaled>);
 BENCHMARK(pairLoop<core::contact::HertzMindlin>);
 BENCHMARK(neighborBuild);
 BENCHMARK(wholeStep<core::contact::FrictionlessHertz>)->Arg(1)->Arg(2);
-BENCHMARK(wholeStep<core::contact::HertzMindlin>)->Arg(1)->Arg(2);
+BENCHMARK(wholeStep<core::contact::HertzMindlinRescaled>)->Arg(1)->Arg(2);
 BENCHMARK_MAIN();

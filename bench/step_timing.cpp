@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// step_timing: ns per particle-step of sheared MD from a LAMMPS data file (anchor parameters).
-///   step_timing <file.data> <friction 0|1> <steps> [drag b in m_unit/τ] [threads]
+///   step_timing <file.data> <friction 0|1|total> <steps> [drag b in m_unit/τ] [threads]
+/// friction 1 is shear_md's default rescaled Mindlin spring, `total` the total-displacement one
+/// (LAMMPS `mindlin`).
 /// Prints one line: ns per particle-step, steps/s, neighbour builds, and the contact pressure,
 /// shear stress and elastic energy at the end (in the anchor's reduced units) for the physics check.
 #include "core/contact/contact_law.hpp"
@@ -55,11 +57,15 @@ int run(const std::string& file, const Law& law, const core::contact::Material& 
 int main(int argc, char** argv)
 {
     if (argc < 4) {
-        std::cerr << "usage: step_timing <file.data> <friction 0|1> <steps> [drag] [threads]\n";
+        std::cerr << "usage: step_timing <file.data> <friction 0|1|total> <steps> [drag] [threads]\n";
         return 2;
     }
     const std::string file = argv[1];
-    const bool friction = std::string(argv[2]) == "1";
+    const std::string friction = argv[2];
+    if (friction != "0" && friction != "1" && friction != "total") {
+        std::cerr << "step_timing: friction = '" << friction << "'; allowed: 0, 1 (rescaled Mindlin) or total (total-displacement Mindlin)\n";
+        return 2;
+    }
     const long steps = std::atol(argv[3]);
     const double drag = argc > 4 ? std::atof(argv[4]) : 0.0;
     const int threads = argc > 5 ? std::atoi(argv[5]) : 1;
@@ -75,8 +81,9 @@ int main(int argc, char** argv)
     m.dampingRatio = 0.21;
     try {
         const core::contact::Hertz normal{{m.effectiveModulus(), m.dampingRatio}};
-        if (!friction) return run(file, core::contact::FrictionlessHertz{normal, {}}, m, steps, drag);
-        return run(file, core::contact::HertzMindlin{normal, {m.effectiveShearModulus(), 0.3}}, m, steps, drag);
+        if (friction == "0") return run(file, core::contact::FrictionlessHertz{normal, {}}, m, steps, drag);
+        if (friction == "total") return run(file, core::contact::HertzMindlin{normal, {m.effectiveShearModulus(), 0.3}}, m, steps, drag);
+        return run(file, core::contact::HertzMindlinRescaled{normal, {m.effectiveShearModulus(), 0.3}}, m, steps, drag);
     } catch (const std::exception& e) {
         std::cerr << "step_timing: " << e.what() << "\n";
         return 2;

@@ -21,7 +21,9 @@ int main(int argc, char** argv)
         const Hertz normal{{m.effectiveModulus(), m.dampingRatio}};
         // The one place where the configuration chooses a compiled contact law.
         if (m.friction == 0.0) return shear_md::runShear(config, FrictionlessHertz{normal, {}});
-        return shear_md::runShear(config, HertzMindlin{normal, {m.effectiveShearModulus(), m.friction}});
+        if (config.tangentialSpring == "total-displacement")
+            return shear_md::runShear(config, HertzMindlin{normal, {m.effectiveShearModulus(), m.friction}});
+        return shear_md::runShear(config, HertzMindlinRescaled{normal, {m.effectiveShearModulus(), m.friction}});
     } catch (const core::InputError& e) {
         std::cerr << "shear_md: error: " << e.what() << "\n";
         return 2;

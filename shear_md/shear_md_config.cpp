@@ -33,6 +33,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"material.density", "kg/m^3", "> 0"},
         {"contact.friction", "", ">= 0 (0 selects the frictionless law, no tangential history)"},
         {"contact.damping-ratio", "", "0 <= zeta < 1"},
+        {"contact.tangential-spring", "", "rescaled (LAMMPS mindlin_rescale/force) or total-displacement (LAMMPS mindlin)"},
         {"packing.phi", "", "insertion-phi < phi <= 0.80"},
         {"packing.expand-from", "", "0 < phi <= 0.80"},
         {"packing.insertion-phi", "", "0 < phi <= 0.35"},
@@ -101,6 +102,9 @@ po::options_description describe(ShearMdConfig& c)
     key("material.density", &c.material.density, "grain density rho");
     key("contact.friction", &c.material.friction, "Coulomb friction coefficient mu");
     key("contact.damping-ratio", &c.material.dampingRatio, "normal damping ratio zeta");
+    key("contact.tangential-spring", &c.tangentialSpring,
+        "Mindlin spring form: force history rescaled with the contact radius on unloading (never creates energy), "
+        "or the accumulated tangential displacement");
     key("packing.phi", &c.phi, "target volume fraction");
     key("packing.expand-from", &c.expandFrom, "states below this phi are made by expanding a packing compressed to it");
     key("packing.insertion-phi", &c.packing.insertionPhi, "volume fraction of the random insertion");
@@ -175,6 +179,9 @@ void validate(const ShearMdConfig& c)
     require(c.checkpointInterval > 0.0 && std::isfinite(c.checkpointInterval), "run.checkpoint-interval", c.checkpointInterval);
     core::prepare::validate(c.packing);
     core::contact::validate(c.material);
+    if (c.tangentialSpring != "rescaled" && c.tangentialSpring != "total-displacement")
+        throw core::InputError("contact.tangential-spring = '" + c.tangentialSpring + "'; allowed: " +
+                               keyOf("contact.tangential-spring").allowed);
     require(c.phi > c.packing.insertionPhi && c.phi <= 0.80, "packing.phi", c.phi);
     require(c.expandFrom > 0.0 && c.expandFrom <= 0.80, "packing.expand-from", c.expandFrom);
     require(c.fromLengthUnit >= 0.0 && std::isfinite(c.fromLengthUnit), "packing.from-length-unit", c.fromLengthUnit);

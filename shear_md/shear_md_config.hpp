@@ -27,6 +27,7 @@ struct ShearMdConfig {
 
     core::prepare::PackingSpec packing;
     core::contact::Material material;
+    std::string tangentialSpring = "rescaled"; ///< contact.tangential-spring: rescaled | total-displacement
     core::prepare::Protocol protocol;
     double phi = 0.6623;          ///< packing.phi
     double expandFrom = 0.6428;   ///< packing.expand-from

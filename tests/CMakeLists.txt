@@ -34,6 +34,7 @@ add_executable(unit_tests
   unit/cubic_symmetry_test.cpp
   unit/metropolis_test.cpp
   unit/error_scaling_test.cpp
+  unit/mindlin_rescaled_test.cpp
   unit/self_scattering_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)

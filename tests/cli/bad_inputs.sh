@@ -54,6 +54,7 @@ check poisson-too-high       "material.poisson-ratio" "${base[@]}" "${n50[@]}" -
 check poisson-too-low        "material.poisson-ratio" "${base[@]}" "${n50[@]}" --material.poisson-ratio -1 --out out.h5
 check negative-friction      "contact.friction"      "${base[@]}" "${n50[@]}" --contact.friction -0.1 --out out.h5
 check damping-ratio          "contact.damping-ratio" "${base[@]}" "${n50[@]}" --contact.damping-ratio 1.5 --out out.h5
+check tangential-spring      "contact.tangential-spring" "${base[@]}" "${n50[@]}" --contact.tangential-spring hooke --out out.h5
 check phi-zero               "packing.phi"           "${base[@]}" "${n50[@]}" --packing.phi 0 --out out.h5
 check phi-too-high           "packing.phi"           "${base[@]}" "${n50[@]}" --packing.phi 0.9 --out out.h5
 check too-few-particles      "particles.count"       "${base[@]}" --particles.count 1 --out out.h5

@@ -29,8 +29,10 @@ using core::Vec3;
 using core::contact::FrictionlessHertz;
 using core::contact::Hertz;
 using core::contact::HertzMindlin;
+using core::contact::HertzMindlinRescaled;
 using core::contact::Material;
 using core::contact::Mindlin;
+using core::contact::MindlinRescaled;
 using core::contact::NoFriction;
 
 constexpr double kLargeRadius = 50e-6;             // R_L of the glass beads [m]
@@ -325,10 +327,10 @@ TEST(CollisionHertz, ConservesMomentumAndObeysNewtonThird)
     }
 }
 
-TEST(CollisionHertzMindlin, ObliqueFrictionalCollisionConservesMomentaAndDissipates)
+namespace {
+template <class Law>
+void expectObliqueFrictionalCollisionConservesMomentaAndDissipates(const Law& law)
 {
-    const HertzMindlin law{Hertz{{kGlass.effectiveModulus(), 0.0}},
-                           Mindlin{{kGlass.effectiveShearModulus(), 0.3}}};
     const Pair pair = kPairs[0].pair;
     const double contact = pair.radiusI + pair.radiusJ;
     const double v = 0.1;
@@ -351,19 +353,35 @@ TEST(CollisionHertzMindlin, ObliqueFrictionalCollisionConservesMomentaAndDissipa
     EXPECT_GT(c.spinChangeI.norm(), 0.05 * v / pair.radiusI) << "no tangential impulse";
     EXPECT_LT(c.kineticAfter, 0.99 * c.kineticBefore) << "no frictional dissipation";
 }
+} // namespace
 
-// Evidence for the report, not a regression test: in the sticking regime (small impact parameter,
-// no spin, ζ = 0) the total-displacement Mindlin spring F_t = −k_t(δ) ξ of mindlin.hpp is not
-// conservative, ΔE_kin = ∫ ½|ξ|² dk_t ≠ 0 over a stick cycle, and this collision gains +2.5e-4 of
-// its kinetic energy; the gain converges to 2.458e-4 as Δt goes from t_H/107 to t_H/1700, so it is
-// the model, not the integrator. mindlin.hpp attributes energy creation only to the incremental
-// form. Enable with --gtest_also_run_disabled_tests.
-TEST(CollisionHertzMindlin, DISABLED_StickingObliqueCollisionDoesNotCreateEnergy)
+TEST(CollisionHertzMindlin, ObliqueFrictionalCollisionConservesMomentaAndDissipates)
 {
-    const HertzMindlin law{Hertz{{kGlass.effectiveModulus(), 0.0}},
-                           Mindlin{{kGlass.effectiveShearModulus(), 0.3}}};
+    const Hertz elastic{{kGlass.effectiveModulus(), 0.0}};
+    expectObliqueFrictionalCollisionConservesMomentaAndDissipates(
+        HertzMindlinRescaled{elastic, MindlinRescaled{{kGlass.effectiveShearModulus(), 0.3}}});
+    expectObliqueFrictionalCollisionConservesMomentaAndDissipates(
+        HertzMindlin{elastic, Mindlin{{kGlass.effectiveShearModulus(), 0.3}}});
+}
+
+// The sticking regime (small impact parameter, no spin, ζ = 0). The default rescaled spring
+// (mindlin_rescaled.hpp) is passive, so the pair must leave with at most its impact energy. The
+// total-displacement spring F_t = −k_t(δ) ξ of mindlin.hpp is not: ΔE_kin = ∫ ½|ξ|² dk_t ≠ 0 over
+// a stick cycle, and this collision gains +2.5e-4 of its kinetic energy (converged to 2.458e-4 as
+// Δt goes from t_H/107 to t_H/1700: the model, not the integrator). Both are asserted, so that the
+// first check is known to detect a spring that creates energy.
+TEST(CollisionHertzMindlin, StickingObliqueCollisionCreatesNoEnergyWithTheRescaledSpring)
+{
     const Pair pair = kPairs[0].pair;
-    const Collision c = collide(law, pair, 0.1, Vec3(0.0, 0.2 * (pair.radiusI + pair.radiusJ), 0.0));
-    EXPECT_LE(c.kineticAfter, c.kineticBefore)
-        << "relative gain " << c.kineticAfter / c.kineticBefore - 1.0;
+    const Vec3 impact(0.0, 0.2 * (pair.radiusI + pair.radiusJ), 0.0);
+    const HertzMindlinRescaled rescaled{Hertz{{kGlass.effectiveModulus(), 0.0}},
+                                        MindlinRescaled{{kGlass.effectiveShearModulus(), 0.3}}};
+    const Collision c = collide(rescaled, pair, 0.1, impact);
+    EXPECT_LE(c.kineticAfter, c.kineticBefore) << "relative gain " << c.kineticAfter / c.kineticBefore - 1.0;
+    EXPECT_GT(c.spinChangeI.norm(), 0.0) << "no tangential impulse";
+
+    const HertzMindlin total{Hertz{{kGlass.effectiveModulus(), 0.0}}, Mindlin{{kGlass.effectiveShearModulus(), 0.3}}};
+    const Collision t = collide(total, pair, 0.1, impact);
+    // Half the converged gain: the Δt dependence between t_H/107 and t_H/1700 is far smaller.
+    EXPECT_GT(t.kineticAfter / t.kineticBefore - 1.0, 1.2e-4) << "the total-displacement spring should gain energy here";
 }

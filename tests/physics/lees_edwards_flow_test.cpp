@@ -18,6 +18,7 @@ using core::Simulation;
 using core::Vec3;
 using core::contact::FrictionlessHertz;
 using core::contact::HertzMindlin;
+using core::contact::HertzMindlinRescaled;
 
 namespace {
 constexpr double kRoundoff = 1e-12;
@@ -79,7 +80,7 @@ TEST(SllodKinematics, PairOfTouchingSpheresCoMovingWithTheFlowKeepsZeroTangentia
                                    Vec3(0.5e-3, 0.999e-3, length - radius + 0.5 * overlap), radius);
     auto glass = test::glass(0.2);
     glass.friction = 0.5;
-    Simulation<HertzMindlin> sim(ps, Box(Vec3::Constant(length)), test::frictional(glass), 1e-5, 1e-9);
+    Simulation<HertzMindlinRescaled> sim(ps, Box(Vec3::Constant(length)), test::frictional(glass), 1e-5, 1e-9);
     sim.setShearRate(1e3);
     for (int s = 0; s < 200; ++s) {
         sim.step();
@@ -87,7 +88,7 @@ TEST(SllodKinematics, PairOfTouchingSpheresCoMovingWithTheFlowKeepsZeroTangentia
     }
     const auto& store = sim.contactStore();
     ASSERT_EQ(store.size(), 1u);
-    EXPECT_EQ(store[0].displacement.norm(), 0.0);
+    EXPECT_EQ(store[0].force.norm(), 0.0);
     EXPECT_EQ(sim.particles().velocity(0, 0), 0.0);
 }
 
@@ -103,7 +104,8 @@ TEST(SllodKinematics, TangentialHistoryAcrossTheShearBoundaryGrowsWithTheAffineV
     ps.enableRotation();
     const auto glass = test::glass();
     Box box(Vec3::Constant(length));
-    const auto law = test::frictional(glass);
+    // The total-displacement spring, whose history is the slip ξ itself.
+    const HertzMindlin law{{{glass.effectiveModulus(), glass.dampingRatio}}, {{glass.effectiveShearModulus(), glass.friction}}};
     core::neighbor::NeighborList list(1e-5);
     list.build(ps, box);
     core::contact::ContactStoreFor<HertzMindlin> store;

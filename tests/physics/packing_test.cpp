@@ -10,7 +10,6 @@
 using core::Index;
 using core::Simulation;
 using core::contact::FrictionlessHertz;
-using core::contact::HertzMindlin;
 namespace prepare = core::prepare;
 
 namespace {

@@ -18,7 +18,7 @@ using core::ParticleSystem;
 using core::Simulation;
 using core::Vec3;
 using core::contact::FrictionlessHertz;
-using core::contact::HertzMindlin;
+using core::contact::HertzMindlinRescaled;
 
 namespace {
 
@@ -75,7 +75,7 @@ TEST(StabilityMonitor, RunawayCompressionStopsWithADiagnosisWhileTheStateIsFinit
 
 TEST(StiffCases, FrictionalPackingAtTheLargestOverlapsShearsWithoutBlowUp)
 {
-    // HertzMindlin, μ = 0.3, damping 0.2, at φ = 0.7251 (overlaps up to 14% of d_L) sheared at the
+    // HertzMindlinRescaled, μ = 0.3, damping 0.2, at φ = 0.7251 (overlaps up to 14% of d_L) sheared at the
     // anchor's rate with the automatic time step: finite state, bounded overlaps, Coulomb respected.
     auto glass = test::glass(0.2);
     const auto units = core::io::hertzReducedUnits(1e-4, glass.density, glass.effectiveModulus());
@@ -86,7 +86,7 @@ TEST(StiffCases, FrictionalPackingAtTheLargestOverlapsShearsWithoutBlowUp)
         Simulation<FrictionlessHertz> probe(data.particles, data.box, test::frictionless(glass), 1e-5, dt);
         return probe.summary().maxRelativeOverlap;
     }();
-    Simulation<HertzMindlin> sim(data.particles, data.box, test::frictional(glass), 1e-5, dt);
+    Simulation<HertzMindlinRescaled> sim(data.particles, data.box, test::frictional(glass), 1e-5, dt);
     sim.setShearRate(rate);
     double largest = 0.0;
     for (int s = 0; s < 3000; ++s) largest = std::max(largest, sim.step().maxRelativeOverlap);
@@ -137,15 +137,15 @@ TEST(Restart, StateRestoredMidRunContinuesBitIdentically)
     auto data = test::readPacking("sheared_f1_phi0.6623.data", glass, rate);
     const double dt = 1e-3 * units.time;
     const auto law = test::frictional(glass);
-    Simulation<HertzMindlin> straight(data.particles, data.box, law, 1e-5, dt);
+    Simulation<HertzMindlinRescaled> straight(data.particles, data.box, law, 1e-5, dt);
     straight.setShearRate(rate);
-    Simulation<HertzMindlin> first(data.particles, data.box, law, 1e-5, dt);
+    Simulation<HertzMindlinRescaled> first(data.particles, data.box, law, 1e-5, dt);
     first.setShearRate(rate);
     const Index n = 1500;
     straight.run(2 * n);
     first.run(n);
     const core::SimulationState saved = first.state();
-    auto resumed = Simulation<HertzMindlin>::fromState(saved, law);
+    auto resumed = Simulation<HertzMindlinRescaled>::fromState(saved, law);
     resumed.run(n);
     EXPECT_GT(straight.neighbors().builds(), saved.neighbors.builds);
     EXPECT_EQ(resumed.neighbors().builds(), straight.neighbors().builds());

@@ -33,7 +33,8 @@ inline core::contact::FrictionlessHertz frictionless(const core::contact::Materi
     return {{{m.effectiveModulus(), m.dampingRatio}}, {}};
 }
 
-inline core::contact::HertzMindlin frictional(const core::contact::Material& m)
+/// The default frictional law of shear_md (contact.tangential-spring = rescaled).
+inline core::contact::HertzMindlinRescaled frictional(const core::contact::Material& m)
 {
     return {{{m.effectiveModulus(), m.dampingRatio}}, {{m.effectiveShearModulus(), m.friction}}};
 }

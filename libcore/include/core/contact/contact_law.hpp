@@ -5,6 +5,7 @@
 #include "core/contact/contact_geometry.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/mindlin.hpp"
+#include "core/contact/mindlin_rescaled.hpp"
 #include "core/contact/no_friction.hpp"
 
 namespace core::contact {
@@ -17,7 +18,7 @@ struct ContactForce {
     double normalStiffness; ///< dF_n/dδ [N/m], for the time-step monitor
 };
 
-/// Composes a normal model (Hertz) and a tangential model (Mindlin or NoFriction). Everything the
+/// Composes a normal model (Hertz) and a tangential model (MindlinRescaled, Mindlin or NoFriction). Everything the
 /// pair loop must decide per pair is a compile-time trait of this type.
 template <class Normal, class Tangential>
 struct ContactLaw {
@@ -55,5 +56,6 @@ struct ContactLaw {
 
 using FrictionlessHertz = ContactLaw<Hertz, NoFriction>;
 using HertzMindlin = ContactLaw<Hertz, Mindlin>;
+using HertzMindlinRescaled = ContactLaw<Hertz, MindlinRescaled>;
 
 } // namespace core::contact

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// Mindlin tangential spring with Coulomb sliding (Cundall–Strack rescale).
+/// Mindlin tangential spring, total-displacement form, with Coulomb sliding (Cundall–Strack rescale).
 #pragma once
 
 #include "core/contact/contact_geometry.hpp"
@@ -15,11 +15,11 @@ namespace core::contact {
 /// ξ is the accumulated tangential displacement of i relative to j. Each step it is first rotated
 /// into the current tangent plane keeping its length (the contact frame turns with the pair), then
 /// incremented by v_t dt. This is LAMMPS pair granular's `mindlin` (total-displacement form), so
-/// runs from the same data file can be compared. Like the incremental form ΔF = −k_t Δξ, it is not
-/// conservative while a changes: a sticking oblique collision without damping ends with
-/// ΔKE = ∫ ½|ξ|² dk_t ≠ 0 (+2.5e-4 of the impact energy, converged in Δt; the disabled test
-/// CollisionHertzMindlin.DISABLED_StickingObliqueCollisionDoesNotCreateEnergy). Sheared packings
-/// are damped, so this is small there; a rescaled spring (LAMMPS mindlin/rescale) would remove it.
+/// runs from the same data file can be compared. It is not conservative while a changes: a
+/// sticking oblique collision without damping ends with ΔKE = ∫ ½|ξ|² dk_t ≠ 0 (+2.5e-4 of the
+/// impact energy, converged in Δt; CollisionHertzMindlin.StickingObliqueCollision…). shear_md's
+/// default is therefore the passive MindlinRescaled (mindlin_rescaled.hpp); this form is kept as
+/// contact.tangential-spring = total-displacement.
 struct Mindlin {
     struct Params {
         double effectiveShearModulus; ///< G* = G/[2(2−ν)] [Pa]

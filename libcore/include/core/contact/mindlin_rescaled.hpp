@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+/// Mindlin tangential spring in force form, rescaled on unloading: it never creates energy.
+#pragma once
+
+#include "core/contact/contact_geometry.hpp"
+
+#include <cmath>
+
+namespace core::contact {
+
+/// Mindlin no-slip tangential spring with stiffness k_t = 8G*a, a = √(R*δ) (physics.md §2.1),
+/// stored as the tangential force F_t itself and capped by Coulomb (Cundall–Strack sliding). This
+/// is LAMMPS pair granular's `mindlin_rescale/force`.
+///
+/// Why this form: the spring holds the energy W = |F_t|²/(2k_t). Each step
+/// - the turn into the new tangent plane keeps |F_t|, so W is unchanged;
+/// - the increment ΔF_t = −k_t v_t dt exchanges exactly −F_t·v_t dt with the kinetic energy;
+/// - on loading (a grows) F_t is kept, so W = |F_t|²/(2k_t) falls;
+/// - on unloading (a shrinks) F_t is scaled by a/a_prev: the stick zone shrinks with the contact,
+///   and W falls by the same factor;
+/// - the Coulomb cap only shortens F_t.
+/// No step raises W except by work of the grains, so a sticking collision cannot gain energy. The
+/// total-displacement form (mindlin.hpp, LAMMPS `mindlin`) gains ∫ ½|ξ|² dk_t instead: +2.5e-4 of
+/// the impact energy in a sticking oblique collision.
+struct MindlinRescaled {
+    struct Params {
+        double effectiveShearModulus; ///< G* = G/[2(2−ν)] [Pa]
+        double friction;              ///< μ ≥ 0
+    };
+    struct History {
+        Vec3 force = Vec3::Zero();  ///< F_t on i [N], in the tangent plane
+        double contactRadius = 0.0; ///< a at the previous evaluation [m]; 0 for a new contact
+
+        /// Flat form for checkpoints: kValues doubles.
+        static constexpr std::size_t kValues = 4;
+        void save(double* out) const
+        {
+            for (int a = 0; a < 3; ++a) out[a] = force[a];
+            out[3] = contactRadius;
+        }
+        void load(const double* in)
+        {
+            for (int a = 0; a < 3; ++a) force[a] = in[a];
+            contactRadius = in[3];
+        }
+    };
+    static constexpr bool hasHistory = true;
+    static constexpr bool needsRotation = true;
+    Params params;
+
+    /// Tangential stiffness 8G*√(R*δ) [N/m].
+    double stiffness(double overlap, double effectiveRadius) const
+    {
+        return 8.0 * params.effectiveShearModulus * std::sqrt(effectiveRadius * overlap);
+    }
+
+    /// Updates F_t over dt and returns it (the tangential force on i) [N].
+    /// @param normalForce the normal force magnitude on this contact (≥ 0) [N]
+    [[gnu::always_inline]] Vec3 evaluate(const ContactGeometry& g, double normalForce, History& history,
+                                         double dt) const
+    {
+        Vec3& force = history.force;
+        // Turn into the current tangent plane keeping |F_t| (the pair has turned rigidly).
+        const double lengthBefore2 = force.squaredNorm();
+        if (lengthBefore2 > 0.0) {
+            const double along = force.dot(g.normal);
+            force -= along * g.normal;
+            const double lengthAfter2 = lengthBefore2 - along * along;
+            if (lengthAfter2 > 0.0) force *= std::sqrt(lengthBefore2 / lengthAfter2);
+        }
+        const double a = g.contactRadius;
+        if (a < history.contactRadius) force *= a / history.contactRadius;
+        history.contactRadius = a;
+
+        const Vec3 tangentialVelocity = g.relativeVelocity - g.normalSpeed * g.normal;
+        force -= (8.0 * params.effectiveShearModulus * a * dt) * tangentialVelocity;
+
+        const double limit = params.friction * normalForce;
+        const double magnitude2 = force.squaredNorm();
+        if (magnitude2 > limit * limit) force *= limit / std::sqrt(magnitude2); // slip on the cone
+        return force;
+    }
+};
+
+} // namespace core::contact
