@@ -47,7 +47,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"prepare.expansion-step", "", "0 < dphi <= 0.05"},
         {"shear.inertial-number", "", ">= 0; sets the rate when shear.rate = 0 (0 with shear.rate = 0: no shear)"},
         {"shear.rate", "1/s", ">= 0 (0: from the inertial number)"},
-        {"shear.strain", "", ">= 0"},
+        {"shear.strain", "", "> 0, or 0 with shear.duration > 0"},
         {"shear.drag", "kg/s", ">= 0"},
         {"shear.duration", "s", ">= 0 (0: run to shear.strain; needed when there is no shear)"},
         {"thermostat.temperature", "J", ">= 0 (0: no thermostat)"},
@@ -223,6 +223,9 @@ void validate(const ShearMdConfig& c)
         throw core::InputError("measure.switch-on-force needs an unperturbed main run: it cannot be combined with measure.probe-force");
     require(c.shearRate >= 0.0 && std::isfinite(c.shearRate), "shear.rate", c.shearRate);
     require(c.strain >= 0.0 && std::isfinite(c.strain), "shear.strain", c.strain);
+    if (c.shearStage() && c.strain == 0.0 && c.duration == 0.0)
+        throw core::InputError(std::string("shear.strain = 0 and shear.duration = 0: the shear stage would take no step and measure nothing; "
+                               "allowed: ") + keyOf("shear.strain").allowed);
     require(c.drag >= 0.0 && std::isfinite(c.drag), "shear.drag", c.drag);
     require(c.skin > 0.0 && std::isfinite(c.skin), "neighbor.skin", c.skin);
     require(c.samples >= 10, "output.samples", c.samples);

@@ -2,14 +2,18 @@
 # SPDX-License-Identifier: MIT
 # Stages and interoperability: a packing prepared by one run (run.stages = prepare) is sheared by
 # another (packing.from), giving the same prepared state; the output layout is readable by h5dump
-# alone with a unit on every dataset; the final state round-trips through a LAMMPS data file.
+# alone with a unit on every dataset; the final state round-trips through a LAMMPS data file
+# (positions, velocities and cell compared with the extended-XYZ record of the same state), and a
+# shear stage of zero length is refused; a measurement asked for that cannot be made is NaN with its
+# reason on stderr and in the file.
 #   stages.sh <shear_md> <work-dir>
 set -u
 exe=$1
 work=$2
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; echo "0 passed, 1 failed"; exit 1; }
-common=(--particles.count 200 --packing.phi 0.66 --contact.friction 0 --shear.strain 0.004 --output.samples 20)
+base=(--particles.count 200 --packing.phi 0.66 --contact.friction 0 --output.samples 20)
+common=("${base[@]}" --shear.strain 0.004)
 
 "$exe" "${common[@]}" --run.stages prepare --out prep.h5 > prep.log || fail "prepare stage failed"
 h5dump -d /prepared/position prep.h5 > /dev/null 2>&1 || fail "prepared file holds no /prepared state"
@@ -39,6 +43,36 @@ grep -q "xy xz yz" final.data || fail "LAMMPS file lacks the tilt line"
 "$exe" "${common[@]}" --run.stages shear --packing.from final.data --out again.h5 > again.log \
     || fail "LAMMPS data file written by shear_md cannot be read back"
 head -2 final.xyz | grep -q 'Lattice=' || fail "extended XYZ lacks the lattice"
+# ... and it holds that state: the LAMMPS writer and the extended-XYZ writer, two codes, record the
+# same positions, radii, lab-frame velocities and Lees-Edwards cell (the tilt is the offset) once the
+# LAMMPS units from the file's header are applied. Both print 17 digits; the SI <-> d_L conversions
+# cost a few ulp, so 1e-12 of the box length (positions, radii, cell) and of the largest speed
+# component is far above rounding and far below any real error.
+worst=$(awk '
+    function abs(x) { return x < 0 ? -x : x }
+    FNR == 1 && NR == 1 { for (k = 1; k <= NF; ++k) { if ($k == "length") L = $(k + 2); if ($k == "time") T = $(k + 2) } }
+    NR == FNR && /xlo xhi/ { lx = $2 } NR == FNR && /ylo yhi/ { ly = $2 } NR == FNR && /zlo zhi/ { lz = $2 }
+    NR == FNR && /xy xz yz/ { tilt = $1 }
+    NR == FNR && /^Atoms/ { sec = "a"; next } NR == FNR && /^Velocities/ { sec = "v"; next }
+    NR == FNR && NF >= 7 && sec == "a" { rad[$1] = $3 / 2; x[$1] = $5; y[$1] = $6; z[$1] = $7; n = n > $1 ? n : $1; next }
+    NR == FNR && NF >= 4 && sec == "v" { vx[$1] = $2; vy[$1] = $3; vz[$1] = $4; next }
+    NR == FNR { next }
+    FNR == 2 { match($0, /Lattice="[^"]*"/); split(substr($0, RSTART + 9, RLENGTH - 10), c, " ")
+               box = c[1]; dx = abs(c[1] - lx * L); if (abs(c[5] - ly * L) > dx) dx = abs(c[5] - ly * L)
+               if (abs(c[9] - lz * L) > dx) dx = abs(c[9] - lz * L); if (abs(c[4] - tilt * L) > dx) dx = abs(c[4] - tilt * L) }
+    FNR > 2 { i = FNR - 2; seen++
+              d[1] = $2 - x[i] * L; d[2] = $3 - y[i] * L; d[3] = $4 - z[i] * L; d[4] = $5 - rad[i] * L
+              for (k = 1; k <= 4; ++k) if (abs(d[k]) > dx) dx = abs(d[k])
+              e[1] = $6 - vx[i] * L / T; e[2] = $7 - vy[i] * L / T; e[3] = $8 - vz[i] * L / T
+              for (k = 1; k <= 3; ++k) { if (abs(e[k]) > dv) dv = abs(e[k]); if (abs($(5 + k)) > vmax) vmax = abs($(5 + k)) } }
+    END { if (seen != n || n == 0 || vmax == 0) { print "particles " seen " of " n ", largest speed " vmax; exit 1 }
+          w = dx / box; if (dv / vmax > w) w = dv / vmax; printf "%.3g\n", w }' final.data final.xyz) \
+    || fail "LAMMPS and XYZ records of the final state disagree: $worst"
+awk -v w="$worst" 'BEGIN { exit !(w <= 1e-12) }' || fail "LAMMPS and XYZ records of the final state differ by $worst (relative)"
+echo "LAMMPS data file against the extended XYZ of the same state: largest relative difference $worst"
+# A shear stage of zero length would measure nothing: refused, not written as NaN.
+"$exe" "${base[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0 --out zero.h5 > zero.log 2>&1
+[ $? -eq 2 ] && grep -q "shear.strain" zero.log && [ ! -e zero.h5 ] || fail "a zero-length shear stage was not refused with exit 2"
 
 # The Einstein measurement writes D_z, chi_z, T_eff per species with errors and the curves, and
 # a run that asks for none writes none (no charges, no correlator).
@@ -61,5 +95,22 @@ for d in /results/all/T_eff_isf /curves/all/fs_k /curves/all/chi_k_err; do
     h5dump -d "$d" isf.h5 > /dev/null 2>&1 || fail "missing $d"
 done
 h5dump -a /curves/all/fs_k/n isf.h5 > /dev/null 2>&1 || fail "the ISF wavenumber index is not recorded"
+# Asked for and not measured: a longest lag of 39/40 of the run (4e-6 s at shear.rate 1000) leaves
+# room for one realisation where two are needed. The run still ends (exit 0) with the other results,
+# and each missing T_eff is NaN with its reason on stderr and in a not_measured_because attribute.
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --shear.rate 1000 --measure.max-lag 3.9e-6 \
+    --measure.switch-on-force 1e-3 --measure.switch-on-realisations 3 --measure.isf-force 1e-5 \
+    --measure.isf-realisations 3 --out unmeasured.h5 > unmeasured.log 2> unmeasured.err || fail "the run with a failed measurement did not end"
+for what in "switch-on" "ISF"; do
+    grep -q "warning: no $what estimate of T_eff" unmeasured.err || fail "no warning on stderr for the missing $what T_eff"
+done
+for species in all large small; do
+    for d in T_eff_switch_on T_eff_isf; do
+        h5dump -a "/results/$species/$d/not_measured_because" unmeasured.h5 2> /dev/null | grep -q "realisation" \
+            || fail "/results/$species/$d carries no not_measured_because reason"
+        h5dump -d "/results/$species/$d" unmeasured.h5 | grep -qi nan || fail "/results/$species/$d is not NaN"
+    done
+done
+h5dump -a /results/all/D_z/not_measured_because unmeasured.h5 > /dev/null 2>&1 && fail "a measured D_z carries a not-measured reason"
 echo "stages test: prepare -> file -> shear identical to one run; layout and units checked ($datasets datasets)"
 echo "1 passed, 0 failed"

@@ -6,12 +6,14 @@
 set -euo pipefail
 build=${1:-build}
 exe="$build/shear_md/shear_md"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
 echo "| phi | mu | P [Pa] | P/E* | Z (no rattlers) | rattlers | max overlap/(R_i+R_j) | converged | wall s |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for mu in 0 0.3; do
   for phi in 0.5999 0.6104 0.6318 0.6428 0.6623 0.7251; do
     start=$(date +%s.%N)
-    line=$("$exe" --packing.phi "$phi" --contact.friction "$mu" --shear.strain 0 | grep '^prepared')
+    line=$("$exe" --packing.phi "$phi" --contact.friction "$mu" --run.stages prepare --out "$work/state.h5" | grep '^prepared')
     wall=$(echo "$(date +%s.%N) - $start" | bc)
     echo "$line" | awk -v mu="$mu" -v wall="$wall" '{
       for (i = 1; i <= NF; ++i) {
