@@ -22,19 +22,18 @@ EinsteinMeasurement::EinsteinMeasurement(const ParticleSystem& particles, const 
     : EinsteinMeasurement(
           [&] {
               // Each (species, charge) group contributes the mean and the mean square of Δz over its
-              // members; without a probe there is one group per species.
+              // members; without a probe there is one group per species. All particles together are
+              // the same groups with shares of N: the variance is taken within each species, so
+              // that the two species' different drifts f χ_s t under the probe do not add to the MSD.
               Layout layout;
               const Index n = particles.size();
               const bool probe = charge.size() == n;
-              for (const int species : {kAll, kSmall, kLarge}) {
+              for (const int species : {kSmall, kLarge}) {
                   const Index inSpecies = countOf(particles, species);
                   for (const double sign : probe ? std::vector<double>{1.0, -1.0} : std::vector<double>{0.0}) {
                       Eigen::VectorXd mask = Eigen::VectorXd::Zero(n);
                       for (Index p = 0; p < n; ++p)
-                          mask[p] = (species == kAll || particles.species[p] == species) &&
-                                            (sign == 0.0 || charge[p] == sign)
-                                        ? 1.0
-                                        : 0.0;
+                          mask[p] = particles.species[p] == species && (sign == 0.0 || charge[p] == sign) ? 1.0 : 0.0;
                       const double members = mask.sum();
                       if (members == 0.0) continue;
                       const auto first = static_cast<Index>(layout.channels.size());
@@ -42,6 +41,7 @@ EinsteinMeasurement::EinsteinMeasurement(const ParticleSystem& particles, const 
                       layout.channels.push_back({name + "/mean", mask / members, 1});
                       layout.channels.push_back({name + "/square", mask / members, 2});
                       layout.groups.push_back({species, sign, members / static_cast<double>(inSpecies), first, first + 1});
+                      layout.groups.push_back({kAll, sign, members / static_cast<double>(n), first, first + 1});
                   }
               }
               return layout;

@@ -32,8 +32,9 @@ struct EinsteinCurves {
 
 /// Multiple-time-origin ("window average") MSD and AD of the unwrapped vorticity coordinate,
 /// per species (all, large, small). With a probe force f ε_i ẑ on from the start (the paper's
-/// protocol), the MSD is the variance of Δz within each charge group, which removes the O(f²t²)
-/// drift (physics.md §5.1), and AD = ⟨ε Δz⟩ → χ_z f t.
+/// protocol), the MSD is the variance of Δz within each (species, charge) group, which removes the
+/// O(f²t²) drift of each (physics.md §5.1; the two species drift at different f χ_s), and
+/// AD = ⟨ε Δz⟩ → χ_z f t.
 class EinsteinMeasurement {
 public:
     /// @param charge ε_i (empty: no probe force); @param force f [N]
