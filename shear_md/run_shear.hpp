@@ -93,15 +93,20 @@ public:
         if (resumed) writer_->discardFramesAfter(resumed->step);
 
         std::optional<core::Simulation<Law>> sim;
+        // A checkpoint of the preparation (stage 0) continues it; one of the shear (stage 1) the shear.
+        const bool inPreparation = resumed && counters.at("stage") == 0.0;
         if (resumed) {
             sim.emplace(core::Simulation<Law>::fromState(*resumed, law_));
-            std::cout << "resumed from " << checkpointPath() << " at step " << resumed->step << "\n";
+            std::cout << "resumed from " << checkpointPath() << " at step " << resumed->step
+                      << (inPreparation ? " of the preparation" : "") << "\n";
+            sim->setThreads(config_.threads);
+            if (inPreparation) prepare(*sim, cursorOf(counters));
         } else {
             sim.emplace(initialSimulation());
         }
         sim->setThreads(config_.threads);
 
-        if (config_.shearStage()) shear(*sim, resumed ? &counters : nullptr);
+        if (config_.shearStage()) shear(*sim, resumed && !inPreparation ? &counters : nullptr);
         if (!config_.xyz.empty())
             core::io::writeExtendedXyz(config_.xyz, sim->particles(), sim->box(), sim->shearRate(), sim->stepCount(),
                                        sim->time(), false);
@@ -189,25 +194,80 @@ private:
         Simulation<Law> sim(s.particles, s.box, law_, config_.skin, dt0);
         sim.setThreads(config_.threads);
         if (!config_.prepareStage()) return sim;
-
         sim.setDrag(sim.particles().mass.maxCoeff() / (config_.protocol.dampingTime * tau_));
-        const auto report = [&](const char* stage, double f) { progress_(stage, f); };
+        prepare::PreparationCursor cursor;
         const double phiNow = observe::volumeFraction(sim.particles(), sim.box());
+        if (phiNow >= std::max(config_.phi, config_.expandFrom) * (1.0 - 1e-9)) cursor.phase = prepare::PreparationCursor::kRelax;
+        prepare(sim, cursor);
+        return sim;
+    }
+
+    /// The prepare stage from `cursor` on (a fresh one, or one read from a checkpoint): compression
+    /// to max(phi, expand-from), relaxation, and expansion to phi below it; checkpointed every
+    /// run.checkpoint-interval, so a kill loses at most one interval here too.
+    void prepare(core::Simulation<Law>& sim, core::prepare::PreparationCursor cursor)
+    {
+        using namespace core;
+        const auto report = [&](const char* stage, double f) { progress_(stage, f); };
+        const auto checkpoint = [&](const prepare::PreparationCursor& c) {
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - lastCheckpoint_).count() < config_.checkpointInterval) return;
+            writer_->flush(); // the output file as it stands, to be reopened on resume
+            io::writeCheckpointFile(checkpointPath(), sim.state(), countersOf(c));
+            lastCheckpoint_ = std::chrono::steady_clock::now();
+        };
         const double compressTo = std::max(config_.phi, config_.expandFrom);
         prepare::PackingState state;
-        if (phiNow < compressTo * (1.0 - 1e-9))
-            state = prepare::compress(sim, config_.material, tau_, compressTo, config_.protocol, report);
-        else
-            state = prepare::relax(sim, config_.material, tau_, config_.protocol, report);
+        if (cursor.phase == prepare::PreparationCursor::kCompress)
+            state = prepare::compress(sim, config_.material, tau_, compressTo, config_.protocol, report, &cursor, checkpoint);
+        else if (cursor.phase == prepare::PreparationCursor::kRelax)
+            state = prepare::relax(sim, config_.material, tau_, config_.protocol, report, &cursor, checkpoint);
         if (config_.phi < compressTo) {
-            progress_.done();
-            printState("jammed at", state, config_.material.effectiveModulus());
-            state = prepare::expand(sim, config_.material, tau_, config_.phi, config_.protocol, report);
+            if (cursor.phase != prepare::PreparationCursor::kExpand) {
+                progress_.done();
+                printState("jammed at", state, config_.material.effectiveModulus());
+            }
+            state = prepare::expand(sim, config_.material, tau_, config_.phi, config_.protocol, report, &cursor, checkpoint);
         }
         progress_.done();
         printState("prepared", state, config_.material.effectiveModulus());
         writePacking(sim, state);
-        return sim;
+    }
+
+    /// The preparation cursor as checkpoint counters (stage 0), and back.
+    static std::map<std::string, double> countersOf(const core::prepare::PreparationCursor& c)
+    {
+        const core::prepare::PackingState& p = c.previous;
+        return {{"stage", 0.0}, {"phase", c.phase}, {"start_length", c.startLength}, {"final_length", c.finalLength},
+                {"elapsed", c.elapsed}, {"since_adapt", static_cast<double>(c.sinceAdapt)},
+                {"relaxing", c.relaxing ? 1.0 : 0.0}, {"relax_start", c.relaxStart}, {"expansion_phi", c.expansionPhi},
+                {"previous_phi", p.phi}, {"previous_pressure", p.pressure}, {"previous_coordination", p.coordination},
+                {"previous_rattlers", static_cast<double>(p.rattlers)}, {"previous_elastic_energy", p.elasticEnergy},
+                {"previous_kinetic_energy", p.kineticEnergy}, {"previous_max_overlap", p.maxRelativeOverlap},
+                {"previous_converged", p.converged ? 1.0 : 0.0}, {"previous_time", p.time}};
+    }
+    static core::prepare::PreparationCursor cursorOf(const std::map<std::string, double>& m)
+    {
+        core::prepare::PreparationCursor c;
+        c.phase = static_cast<int>(m.at("phase"));
+        c.startLength = m.at("start_length");
+        c.finalLength = m.at("final_length");
+        c.elapsed = m.at("elapsed");
+        c.sinceAdapt = static_cast<core::Index>(m.at("since_adapt"));
+        c.relaxing = m.at("relaxing") != 0.0;
+        c.relaxStart = m.at("relax_start");
+        c.expansionPhi = m.at("expansion_phi");
+        core::prepare::PackingState& p = c.previous;
+        p.phi = m.at("previous_phi");
+        p.pressure = m.at("previous_pressure");
+        p.coordination = m.at("previous_coordination");
+        p.rattlers = static_cast<core::Index>(m.at("previous_rattlers"));
+        p.elasticEnergy = m.at("previous_elastic_energy");
+        p.kineticEnergy = m.at("previous_kinetic_energy");
+        p.maxRelativeOverlap = m.at("previous_max_overlap");
+        p.converged = m.at("previous_converged") != 0.0;
+        p.time = m.at("previous_time");
+        return c;
     }
 
     void writePacking(core::Simulation<Law>& sim, const core::prepare::PackingState& s)
@@ -308,8 +368,9 @@ private:
 
         shearStartTime_ = counters ? counters->at("shear_start_time") : sim.time();
         wallBefore_ = counters ? counters->at("shear_wall") : 0.0;
-        auto lastCheckpoint = std::chrono::steady_clock::now();
-        const auto shearStart = lastCheckpoint;
+        const auto shearStart = std::chrono::steady_clock::now();
+        // The interval runs on from the preparation's last checkpoint (or the start of the run).
+        auto lastCheckpoint = lastCheckpoint_;
         const Index firstStep = first;
         const int minContacts = prepare::minContactsOf<Law>();
         for (Index s = first; s <= steps; ++s) {
@@ -637,6 +698,8 @@ private:
     std::vector<Prefix> prefixes_;
     double shearStartTime_ = 0.0; ///< simulated time at which the shear stage began [s]
     double wallBefore_ = 0.0;     ///< wall time of the shear stage before a resume [s]
+    /// When the last checkpoint was written (the start of the run before the first).
+    std::chrono::steady_clock::time_point lastCheckpoint_ = std::chrono::steady_clock::now();
 };
 
 /// The whole run for one compiled contact law.

@@ -72,6 +72,25 @@ struct PackingState {
 /// Callback for progress reports: (stage name, fraction done in [0, 1]).
 using Progress = std::function<void(const char*, double)>;
 
+/// Where a preparation stands between two of its steps: everything its loops carry. A preparation
+/// continued from a checkpoint of the simulation and this cursor runs bit-identically.
+struct PreparationCursor {
+    enum Phase { kCompress = 0, kRelax = 1, kExpand = 2 };
+    int phase = kCompress;
+    double startLength = 0.0;  ///< compression: box length along x at its start (0: not started) [m]
+    double finalLength = 0.0;  ///< compression: box length along x at its end [m]
+    double elapsed = 0.0;      ///< compression: simulated time so far [s]
+    Index sinceAdapt = 0;      ///< compression: steps taken (Δt is adapted every 200)
+    bool relaxing = false;     ///< a relaxation is under way
+    double relaxStart = 0.0;   ///< its start time [s]
+    PackingState previous;     ///< the state at the end of its last window
+    double expansionPhi = 0.0; ///< expansion: φ of the current step
+};
+
+/// Called at points of a preparation where its state is all in the simulation and the cursor
+/// (no Δt adaptation pending on the last step's summary); it may write a checkpoint.
+using PreparationCheckpoint = std::function<void(const PreparationCursor&)>;
+
 /// Fewest contacts of a non-rattler: d + 1 = 4 without friction, 2 with (see observe::coordination).
 template <class Law>
 constexpr int minContactsOf() { return Law::hasHistory ? 2 : 4; }
@@ -94,13 +113,20 @@ PackingState measure(Simulation<Law>& sim)
     return state;
 }
 
-/// Re-chooses Δt from the current largest overlap (with 50% head-room for its growth).
+/// Re-chooses Δt from the largest overlap δ/(R_i + R_j) (with 50% head-room for its growth).
+template <class Law>
+void adaptTimeStep(Simulation<Law>& sim, const contact::Material& material, double maxRelativeOverlap)
+{
+    const auto& ps = sim.particles();
+    const double overlap = 1.5 * maxRelativeOverlap * 2.0 * ps.radius.maxCoeff();
+    sim.setTimeStep(integrate::chooseTimeStep(material, ps, overlap));
+}
+
+/// Re-chooses Δt from the largest overlap of the last step.
 template <class Law>
 void adaptTimeStep(Simulation<Law>& sim, const contact::Material& material)
 {
-    const auto& ps = sim.particles();
-    const double overlap = 1.5 * sim.summary().maxRelativeOverlap * 2.0 * ps.radius.maxCoeff();
-    sim.setTimeStep(integrate::chooseTimeStep(material, ps, overlap));
+    adaptTimeStep(sim, material, sim.summary().maxRelativeOverlap);
 }
 
 /// Relaxes at constant volume with the drag until kinetic energy, pressure and coordination are
@@ -109,27 +135,39 @@ void adaptTimeStep(Simulation<Law>& sim, const contact::Material& material)
 /// (P < 1e-9 E*). Stops after protocol.maxRelaxationTime regardless (state.converged = false).
 template <class Law>
 PackingState relax(Simulation<Law>& sim, const contact::Material& material, double timeUnit,
-                   const Protocol& protocol, const Progress& progress = {})
+                   const Protocol& protocol, const Progress& progress = {}, PreparationCursor* cursor = nullptr,
+                   const PreparationCheckpoint& checkpoint = {})
 {
-    const double start = sim.time();
-    PackingState previous = measure(sim);
+    PreparationCursor local;
+    PreparationCursor& c = cursor ? *cursor : local;
+    if (!c.relaxing) {
+        c.relaxStart = sim.time();
+        c.previous = measure(sim);
+        c.relaxing = true;
+    }
     for (;;) {
-        adaptTimeStep(sim, material);
+        // The overlap of the last window's observing step (its summary is not checkpointed).
+        adaptTimeStep(sim, material, c.previous.maxRelativeOverlap);
         const auto steps = static_cast<Index>(std::ceil(protocol.relaxationWindow * timeUnit / sim.timeStep()));
         sim.run(steps);
         PackingState now = measure(sim);
-        const double elapsed = (sim.time() - start) / timeUnit;
+        const double elapsed = (sim.time() - c.relaxStart) / timeUnit;
         if (progress) progress("relax", std::min(elapsed / protocol.maxRelaxationTime, 1.0));
         const bool unjammed = now.pressure < 1e-9 * material.effectiveModulus();
         const bool calm = now.kineticEnergy < 1e-6 * std::max(now.elasticEnergy, 1e-300);
-        const bool steady = std::abs(now.pressure - previous.pressure) <= protocol.stationaryTolerance * now.pressure &&
-                            std::abs(now.coordination - previous.coordination) < 0.01;
-        if (elapsed >= protocol.minRelaxationTime && ((calm && steady) || unjammed)) return now;
-        if (elapsed >= protocol.maxRelaxationTime) {
-            now.converged = false;
+        const bool steady = std::abs(now.pressure - c.previous.pressure) <= protocol.stationaryTolerance * now.pressure &&
+                            std::abs(now.coordination - c.previous.coordination) < 0.01;
+        if (elapsed >= protocol.minRelaxationTime && ((calm && steady) || unjammed)) {
+            c.relaxing = false;
             return now;
         }
-        previous = now;
+        if (elapsed >= protocol.maxRelaxationTime) {
+            now.converged = false;
+            c.relaxing = false;
+            return now;
+        }
+        c.previous = now;
+        if (checkpoint) checkpoint(c);
     }
 }
 
@@ -138,46 +176,65 @@ PackingState relax(Simulation<Law>& sim, const contact::Material& material, doub
 /// with the global drag on, then relaxes.
 template <class Law>
 PackingState compress(Simulation<Law>& sim, const contact::Material& material, double timeUnit,
-                      double targetPhi, const Protocol& protocol, const Progress& progress = {})
+                      double targetPhi, const Protocol& protocol, const Progress& progress = {},
+                      PreparationCursor* cursor = nullptr, const PreparationCheckpoint& checkpoint = {})
 {
-    const double solid = sim.particles().solidVolume();
-    const double startLength = sim.box().length().x();
-    const double finalLength = std::cbrt(solid / targetPhi * startLength * startLength /
-                                         (sim.box().length().y() * sim.box().length().z()));
-    const double duration = protocol.compressionTime * timeUnit;
-    double elapsed = 0.0;
-    Index sinceAdapt = 0;
-    while (elapsed < duration) {
-        if (sinceAdapt++ % 200 == 0) adaptTimeStep(sim, material);
-        const double dt = std::min(sim.timeStep(), duration - elapsed);
-        const double now = startLength + (finalLength - startLength) * elapsed / duration;
-        elapsed += dt;
-        const double next = startLength + (finalLength - startLength) * elapsed / duration;
-        const double factor = next / now;
-        sim.box().scale(factor);
-        sim.particles().position *= factor;
-        sim.step(false);
-        if (progress && sinceAdapt % 2000 == 0) progress("compress", elapsed / duration);
+    PreparationCursor local;
+    PreparationCursor& c = cursor ? *cursor : local;
+    if (c.phase == PreparationCursor::kCompress) {
+        if (c.startLength == 0.0) {
+            const double solid = sim.particles().solidVolume();
+            c.startLength = sim.box().length().x();
+            c.finalLength = std::cbrt(solid / targetPhi * c.startLength * c.startLength /
+                                      (sim.box().length().y() * sim.box().length().z()));
+        }
+        const double duration = protocol.compressionTime * timeUnit;
+        while (c.elapsed < duration) {
+            if (c.sinceAdapt++ % 200 == 0) adaptTimeStep(sim, material);
+            const double dt = std::min(sim.timeStep(), duration - c.elapsed);
+            const double now = c.startLength + (c.finalLength - c.startLength) * c.elapsed / duration;
+            c.elapsed += dt;
+            const double next = c.startLength + (c.finalLength - c.startLength) * c.elapsed / duration;
+            const double factor = next / now;
+            sim.box().scale(factor);
+            sim.particles().position *= factor;
+            sim.step(false);
+            if (progress && c.sinceAdapt % 2000 == 0) progress("compress", c.elapsed / duration);
+            // Just after an adaptation (the next one, which reads the last step's summary, is 199
+            // steps away): a checkpoint offered every 200 steps.
+            if (checkpoint && c.sinceAdapt % 200 == 1) checkpoint(c);
+        }
+        c.phase = PreparationCursor::kRelax;
     }
-    return relax(sim, material, timeUnit, protocol, progress);
+    return relax(sim, material, timeUnit, protocol, progress, &c, checkpoint);
 }
 
 /// Expands a packing to targetPhi < φ in steps of protocol.expansionStep, relaxing after each
 /// (the protocol of Makse et al. 2000 for states below jamming).
 template <class Law>
 PackingState expand(Simulation<Law>& sim, const contact::Material& material, double timeUnit,
-                    double targetPhi, const Protocol& protocol, const Progress& progress = {})
+                    double targetPhi, const Protocol& protocol, const Progress& progress = {},
+                    PreparationCursor* cursor = nullptr, const PreparationCheckpoint& checkpoint = {})
 {
+    PreparationCursor local;
+    PreparationCursor& c = cursor ? *cursor : local;
     const double solid = sim.particles().solidVolume();
-    double phi = observe::volumeFraction(sim.particles(), sim.box());
-    PackingState state = measure(sim);
-    while (phi > targetPhi * (1.0 + 1e-12)) {
-        const double nextPhi = std::max(targetPhi, phi - protocol.expansionStep);
+    PackingState state;
+    if (c.phase != PreparationCursor::kExpand) {
+        c.phase = PreparationCursor::kExpand;
+        c.relaxing = false;
+        c.expansionPhi = observe::volumeFraction(sim.particles(), sim.box());
+        state = measure(sim);
+    }
+    // Continued inside the relaxation of an expansion step: finish it first.
+    if (c.relaxing) state = relax(sim, material, timeUnit, protocol, progress, &c, checkpoint);
+    while (c.expansionPhi > targetPhi * (1.0 + 1e-12)) {
+        const double nextPhi = std::max(targetPhi, c.expansionPhi - protocol.expansionStep);
         const double factor = std::cbrt(solid / nextPhi / sim.box().volume());
         sim.box().scale(factor);
         sim.particles().position *= factor;
-        phi = nextPhi;
-        state = relax(sim, material, timeUnit, protocol, progress);
+        c.expansionPhi = nextPhi;
+        state = relax(sim, material, timeUnit, protocol, progress, &c, checkpoint);
     }
     return state;
 }
