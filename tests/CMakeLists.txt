@@ -65,7 +65,8 @@ grantherm_set_warnings(physics_tests)
 gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 # validation: slower, tighter statistical twins of physics tests (minutes); label validation, not run by CI.
-add_executable(validation_tests validation/replica_exchange_validation_test.cpp validation/small_box_validation_test.cpp)
+add_executable(validation_tests validation/replica_exchange_validation_test.cpp validation/small_box_validation_test.cpp
+  validation/fluid_fdr_validation_test.cpp)
 target_include_directories(validation_tests PRIVATE support)
 target_link_libraries(validation_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
 target_compile_definitions(validation_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+/// The slower, tighter twin of tests/physics/fdr_fluid_test.cpp (CTest label validation; CI does
+/// not run it): enough realisations for σ(T_eff)/T ≤ 3% on both routes, a 3σ bound with nothing
+/// added, so a non-linear or discretisation bias of T_eff above ~9% fails. The numbers it prints
+/// are the ones the README quotes. Last measured (2 shared cores, 41 min): at rest T_eff/T =
+/// 1.005 ± 0.024 (mobility) and 0.984 ± 0.025 (ISF), 2Tχ_k = 1 − F_s within 0.73 allowed
+/// deviations, MSD f/(2T AD) = 1.0082 ± 0.0010 at 1e-8 s (which set the 1% time-step allowance);
+/// sheared T_eff/T = 1.013 ± 0.028, within 0.92 allowed deviations.
+#include "interacting_fluid.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace test::fluid;
+
+namespace {
+
+constexpr double kSigmas = 3.0;   ///< two-sided Gaussian bound
+constexpr double kMaxError = 0.03;
+// σ ∝ 1/√R from the CI sizes: 6.6% (mobility) and 8.3% (ISF) at 120 realisations.
+constexpr Index kRealisationsAtRest = 960;
+constexpr Index kRealisationsSheared = 640;
+
+} // namespace
+
+TEST(InteractingFluidValidation, MobilityAndIsfRoutesGiveTeffEqualsTWithinThreePercent)
+{
+    const FluidRun run = runFluid(201, 1.0, kRealisationsAtRest);
+    const Measured teff = mobilityTemperature(run);
+    EXPECT_NEAR(teff.value, 1.0, kSigmas * teff.error);
+    EXPECT_LE(teff.error, kMaxError);
+    for (const Index lag : {Index{5}, Index{50}, Index{200}, kLags}) {
+        const Measured ratio = parametricRatio(run, lag);
+        EXPECT_NEAR(ratio.value, 1.0, kSigmas * ratio.error + kDiscretisation) << "lag " << lag;
+    }
+    const double violation = isfViolation(run, kSigmas);
+    std::cout << "  violation of 2T chi_k = 1 - F_s: " << violation << " allowed deviations (3 sigma)\n";
+    EXPECT_LE(violation, 1.0);
+    const Measured teffIsf = isfTemperature(run);
+    EXPECT_NEAR(teffIsf.value, 1.0, kSigmas * teffIsf.error);
+    EXPECT_LE(teffIsf.error, kMaxError);
+}
+
+TEST(InteractingFluidValidation, GentleShearKeepsTeffEqualsTWithinThreePercent)
+{
+    const FluidRun run = runFluid(204, 1.0, kRealisationsSheared, true, 3e4);
+    const Measured teff = mobilityTemperature(run);
+    EXPECT_NEAR(teff.value, 1.0, kSigmas * teff.error);
+    EXPECT_LE(teff.error, kMaxError);
+    const double violation = isfViolation(run, kSigmas);
+    std::cout << "  violation of 2T chi_k = 1 - F_s: " << violation << " allowed deviations (3 sigma)\n";
+    EXPECT_LE(violation, 1.0);
+}
