@@ -241,6 +241,7 @@ private:
         return {{"stage", 0.0}, {"phase", c.phase}, {"start_length", c.startLength}, {"final_length", c.finalLength},
                 {"elapsed", c.elapsed}, {"since_adapt", static_cast<double>(c.sinceAdapt)},
                 {"relaxing", c.relaxing ? 1.0 : 0.0}, {"relax_start", c.relaxStart}, {"expansion_phi", c.expansionPhi},
+                {"window_steps", static_cast<double>(c.windowSteps)}, {"window_done", static_cast<double>(c.windowDone)},
                 {"previous_phi", p.phi}, {"previous_pressure", p.pressure}, {"previous_coordination", p.coordination},
                 {"previous_rattlers", static_cast<double>(p.rattlers)}, {"previous_elastic_energy", p.elasticEnergy},
                 {"previous_kinetic_energy", p.kineticEnergy}, {"previous_max_overlap", p.maxRelativeOverlap},
@@ -257,6 +258,8 @@ private:
         c.relaxing = m.at("relaxing") != 0.0;
         c.relaxStart = m.at("relax_start");
         c.expansionPhi = m.at("expansion_phi");
+        c.windowSteps = static_cast<core::Index>(m.at("window_steps"));
+        c.windowDone = static_cast<core::Index>(m.at("window_done"));
         core::prepare::PackingState& p = c.previous;
         p.phi = m.at("previous_phi");
         p.pressure = m.at("previous_pressure");

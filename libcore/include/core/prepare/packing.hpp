@@ -84,6 +84,8 @@ struct PreparationCursor {
     bool relaxing = false;     ///< a relaxation is under way
     double relaxStart = 0.0;   ///< its start time [s]
     PackingState previous;     ///< the state at the end of its last window
+    Index windowSteps = 0;     ///< steps of the current window (0: none begun)
+    Index windowDone = 0;      ///< of which taken
     double expansionPhi = 0.0; ///< expansion: φ of the current step
 };
 
@@ -144,12 +146,23 @@ PackingState relax(Simulation<Law>& sim, const contact::Material& material, doub
         c.relaxStart = sim.time();
         c.previous = measure(sim);
         c.relaxing = true;
+        c.windowSteps = 0;
     }
     for (;;) {
-        // The overlap of the last window's observing step (its summary is not checkpointed).
-        adaptTimeStep(sim, material, c.previous.maxRelativeOverlap);
-        const auto steps = static_cast<Index>(std::ceil(protocol.relaxationWindow * timeUnit / sim.timeStep()));
-        sim.run(steps);
+        if (c.windowSteps == 0) {
+            // The overlap of the last window's observing step (its summary is not checkpointed).
+            adaptTimeStep(sim, material, c.previous.maxRelativeOverlap);
+            c.windowSteps = static_cast<Index>(std::ceil(protocol.relaxationWindow * timeUnit / sim.timeStep()));
+            c.windowDone = 0;
+        }
+        // The window in chunks of 200 steps, a checkpoint offered between them.
+        while (c.windowDone < c.windowSteps) {
+            const Index chunk = std::min<Index>(200, c.windowSteps - c.windowDone);
+            sim.run(chunk);
+            c.windowDone += chunk;
+            if (checkpoint && c.windowDone < c.windowSteps) checkpoint(c);
+        }
+        c.windowSteps = 0;
         PackingState now = measure(sim);
         const double elapsed = (sim.time() - c.relaxStart) / timeUnit;
         if (progress) progress("relax", std::min(elapsed / protocol.maxRelaxationTime, 1.0));
