@@ -69,3 +69,31 @@ TEST(Schedule, RejectsBadSchedulesNamingThePathAndSegment)
               std::string::npos);
     EXPECT_EQ(rejection("[path a]\nsegment = steps=3 T_star=1 T_aux=1\n"), "");
 }
+
+// Found by fuzzing (tests/fuzz/schedule_fuzz.cpp): the cycle walk followed a parent's unknown
+// parent with std::map::at, and std::out_of_range escaped instead of an InputError.
+TEST(Schedule, UnknownGrandparentIsAnInputError)
+{
+    EXPECT_NE(rejection("[path a]\nparent = b\nsegment = steps=1 T_star=1 T_aux=1\n"
+                        "[path b]\nparent = c\nsegment = steps=1 T_star=1 T_aux=1\n")
+                  .find("path 'b' has unknown parent 'c'"),
+              std::string::npos);
+}
+
+// Found by fuzzing: seed = 6.7e94 was cast to uint64 (undefined behaviour). Steps and
+// sample-every went through the same kind of cast.
+TEST(Schedule, NumbersBeyondTheIntegerRangeAreRejected)
+{
+    EXPECT_NE(rejection("[path a]\nseed = 6.7e94\nsegment = steps=1 T_star=1 T_aux=1\n").find("seed = 6.7e94; allowed: an unsigned integer below 2^64"),
+              std::string::npos);
+    EXPECT_NE(rejection("[path a]\nseed = 18446744073709551616\nsegment = steps=1 T_star=1 T_aux=1\n").find("below 2^64"),
+              std::string::npos);
+    EXPECT_NE(rejection("[path a]\nsegment = steps=1e300 T_star=1 T_aux=1\n").find("steps = 1e300 is out of range"), std::string::npos);
+    EXPECT_NE(rejection("[path a]\nsegment = steps=-1e300 T_star=1 T_aux=1\n").find("steps = -1e300 is out of range"), std::string::npos);
+    EXPECT_NE(rejection("[schedule]\nsample-every = 1e300\n[path a]\nsegment = steps=1 T_star=1 T_aux=1\n").find("sample-every = 1e300"),
+              std::string::npos);
+    EXPECT_NE(rejection("[path a]\nsegment = steps=1e15 T_star=1 T_aux=1\nsegment = steps=1 T_star=1 T_aux=1\n")
+                  .find("path 'a' has 1000000000000001 steps; allowed: at most 1e15 in all"),
+              std::string::npos);
+    EXPECT_EQ(rejection("[path a]\nseed = 18446744073709549568\nsegment = steps=1e15 T_star=1 T_aux=1\n"), "");
+}

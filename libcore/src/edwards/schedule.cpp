@@ -43,6 +43,13 @@ const PathSpec& AnnealingSchedule::path(const std::string& name) const
 
 namespace {
 
+/// Most steps one path may take (segments summed), and most steps between samples: far beyond any
+/// run (10^9 s at 10^6 steps/s), and small enough that counts of steps stay exact in a double and
+/// sums over thousands of paths fit an Index.
+constexpr double kMaxSteps = 1e15;
+/// Seeds are read as doubles; the cast to uint64 is defined below 2^64.
+constexpr double kSeedLimit = 18446744073709551616.0;
+
 std::string trim(const std::string& s)
 {
     const auto b = s.find_first_not_of(" \t\r");
@@ -123,6 +130,7 @@ public:
             if (key == "steps") {
                 const double s = number(v, line, "steps");
                 if (s != std::floor(s)) fail(line, "steps = " + v + " is not an integer");
+                if (!(std::abs(s) <= kMaxSteps)) fail(line, "steps = " + v + " is out of range; allowed: an integer in [1, 1e15]");
                 seg.steps = static_cast<Index>(s);
             } else if (key == "T_star") {
                 seg.tStar = ramp(v, line, "T_star");
@@ -185,7 +193,8 @@ AnnealingSchedule parseSchedule(const std::string& text, const std::string& orig
                 schedule.temperatureUnit = value;
             } else if (key == "sample-every") {
                 const double v = parser.number(value, line, key);
-                if (!(v >= 1.0) || v != std::floor(v)) parser.fail(line, "sample-every = " + value + "; allowed: an integer >= 1");
+                if (!(v >= 1.0 && v <= kMaxSteps) || v != std::floor(v))
+                    parser.fail(line, "sample-every = " + value + "; allowed: an integer in [1, 1e15]");
                 schedule.sampleEvery = static_cast<Index>(v);
             } else {
                 parser.fail(line, "unknown [schedule] key '" + key + "'; allowed: temperature-unit, sample-every");
@@ -197,7 +206,8 @@ AnnealingSchedule parseSchedule(const std::string& text, const std::string& orig
         if (key == "parent") p.parent = value;
         else if (key == "seed") {
             const double v = parser.number(value, line, "seed");
-            if (v < 0.0 || v != std::floor(v)) parser.fail(line, "seed = " + value + "; allowed: an unsigned integer");
+            if (v < 0.0 || v >= kSeedLimit || v != std::floor(v))
+                parser.fail(line, "seed = " + value + "; allowed: an unsigned integer below 2^64");
             p.seed = static_cast<std::uint64_t>(v);
         } else if (key == "segment") {
             if (value.empty()) parser.fail(line, "path '" + p.name + "' segment " + std::to_string(p.segments.size() + 1) + " is empty");
@@ -211,9 +221,12 @@ AnnealingSchedule parseSchedule(const std::string& text, const std::string& orig
     // Parents must exist and the parent relation must be a forest (no cycles).
     std::map<std::string, const RawPath*> byName;
     for (const RawPath& p : raw) byName[p.name] = &p;
+    // Every parent first: the cycle walk below follows parents of parents.
     for (const RawPath& p : raw) {
         if (!p.parent.empty() && !byName.count(p.parent))
             parser.fail(p.line, "path '" + p.name + "' has unknown parent '" + p.parent + "'");
+    }
+    for (const RawPath& p : raw) {
         std::set<std::string> seen{p.name};
         std::string chain = p.name;
         for (const RawPath* q = &p; !q->parent.empty(); q = byName.at(q->parent)) {
@@ -261,6 +274,8 @@ AnnealingSchedule parseSchedule(const std::string& text, const std::string& orig
             endpoints(r.tAux, tAux, "T_aux", seg.tAuxStart, seg.tAuxEnd);
             spec.segments.push_back(seg);
         }
+        if (static_cast<double>(spec.totalSteps()) > kMaxSteps)
+            parser.fail(p.line, "path '" + p.name + "' has " + std::to_string(spec.totalSteps()) + " steps; allowed: at most 1e15 in all");
         endOf[p.name] = {*tStar, *tAux};
         schedule.paths.push_back(std::move(spec));
         done.insert(p.name);
