@@ -653,4 +653,61 @@ TEST(LammpsDataErrors, MessageNamesTheFile)
     EXPECT_THAT(message, HasSubstr(tempPath("named.data")));
 }
 
+// Found by fuzzing (tests/fuzz/lammps_data_fuzz.cpp): y = 0.51e300 reached Box::wrap, whose image
+// count static_cast<int>(1e299) is undefined behaviour.
+TEST(LammpsDataErrors, PositionFarOutsideTheBoxIsRejectedBeforeTheWrap)
+{
+    const std::string message = readErrorFor(
+        "far_outside.data", replaced(smallFile(), "4 1 1 1 2.5 2.5 2.5", "4 1 1 1 2.5 0.51e300 2.5"));
+    EXPECT_THAT(message, HasSubstr("atom 4: y = 5.1e+299 lies more than one box length outside the box"));
+    EXPECT_THAT(message, HasSubstr("line 15"));
+}
+
+// The same wrap, one box length out: still accepted (read_data remaps periodic coordinates).
+TEST(LammpsDataRead, PositionOneBoxLengthBelowTheBoxIsWrapped)
+{
+    const std::string path = tempPath("one_length_below.data");
+    {
+        std::ofstream out(path);
+        out << replaced(smallFile(), "4 1 1 1 2.5 2.5 2.5", "4 1 1 1 2.5 2.5 -3.5");
+    }
+    const LammpsData data = readLammpsData(path, {1.0, 1.0, 1.0}, 0.0);
+    EXPECT_EQ(data.particles.position(2, 3), 0.5);
+    EXPECT_EQ(data.particles.image(2, 3), -1);
+}
+
+// Like the position: a tilt of 1e300 made the int offset shift undefined.
+TEST(LammpsDataErrors, TiltBeyondTheBoxLengthIsRejected)
+{
+    const std::string message =
+        readErrorFor("huge_tilt.data", replaced(smallFile(), "0.2 0 0 xy xz yz", "1e300 0 0 xy xz yz"));
+    EXPECT_THAT(message, HasSubstr("tilt xy = 1e+300"));
+    EXPECT_THAT(message, HasSubstr("allowed: |xy| <= L_x"));
+}
+
+// Finite in the file, infinite in SI units: the fuzzer's invariant (finite velocities) with a
+// velocity unit of 10 m/s.
+TEST(LammpsDataErrors, VelocityThatOverflowsInSiUnitsIsRejected)
+{
+    const std::string path = tempPath("velocity_overflow.data");
+    {
+        std::ofstream out(path);
+        out << replaced(smallFile(), "3 0.3 0 0", "3 1e308 0 0");
+    }
+    const std::string message = inputErrorMessage([&] { readLammpsData(path, {1e-4, 1e-9, 1e-5}, 0.0); });
+    EXPECT_THAT(message, HasSubstr("atom 3 in SI units"));
+    EXPECT_THAT(message, HasSubstr("velocities not finite"));
+}
+
+TEST(LammpsDataErrors, DiameterThatUnderflowsInSiUnitsIsRejected)
+{
+    const std::string path = tempPath("diameter_underflow.data");
+    {
+        std::ofstream out(path);
+        out << replaced(replaced(smallFile(), "1 2 0.818 1 1.5", "1 2 1e-320 1 1.5"), "2 2 0.818 1 3.5", "2 2 1e-320 1 3.5");
+    }
+    const std::string message = inputErrorMessage([&] { readLammpsData(path, {1e-4, 1e-9, 1e-5}, 0.0); });
+    EXPECT_THAT(message, HasSubstr("atom 1 in SI units: radius 0 m"));
+}
+
 } // namespace

@@ -272,7 +272,9 @@ std::vector<AtomRecord> parseAtoms(const Parser& parser, const std::vector<const
                                    long long atomTypes)
 {
     constexpr long long kMaxId = std::numeric_limits<int>::max();
-    constexpr long long kMaxImage = std::numeric_limits<int>::max() / 2;
+    // Image flags stay far from the int range: the wrap (±2 at most, see readLammpsData) and
+    // the tilt's correction ix −= iy·shift (|shift| <= 2) must not overflow.
+    constexpr long long kMaxImage = std::numeric_limits<int>::max() / 4;
     std::vector<AtomRecord> atoms;
     atoms.reserve(rows.size());
     for (const SourceLine* row : rows) {
@@ -483,11 +485,39 @@ LammpsData readLammpsData(const std::string& path, const UnitScale& units, doubl
     // strain xy/L_y (the image of the cell above sits at +xy in x in both conventions).
     Vec3 lower;
     Vec3 lengthReduced;
+    constexpr std::array<const char*, 3> kAxis{"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
         lower[a] = (*header.bounds[a])[0];
         lengthReduced[a] = (*header.bounds[a])[1] - (*header.bounds[a])[0];
+        const double si = lengthReduced[a] * units.length;
+        if (!std::isfinite(lengthReduced[a]) || !(si > 0.0) || !std::isfinite(si)) {
+            parser.fail(header.boundsLine[a], std::string("box length along ") + kAxis[a] + " = " +
+                                                  formatNumber(lengthReduced[a]) + " is " + formatNumber(si) +
+                                                  " m; it must be finite and > 0 in SI units too");
+        }
     }
     const double tiltXy = header.tilt[0];
+    // write_data keeps |xy| <= L_x/2 (a flipped box); L_x bounds the image corrections below.
+    if (!(std::abs(tiltXy) <= lengthReduced.x()) || !std::isfinite(tiltXy / lengthReduced.y())) {
+        parser.fail(header.tiltLine, "tilt xy = " + formatNumber(tiltXy) + " with L_x = " +
+                                         formatNumber(lengthReduced.x()) + ", L_y = " +
+                                         formatNumber(lengthReduced.y()) +
+                                         "; allowed: |xy| <= L_x and a finite strain xy/L_y");
+    }
+    // Periodic coordinates may lie outside the box (read_data remaps them), but not by more than
+    // one box length, which keeps the wrap to a few images.
+    for (const AtomRecord& a : *atoms) {
+        for (int k = 0; k < 3; ++k) {
+            const double fromLower = a.position[k] - lower[k];
+            if (!(fromLower >= -lengthReduced[k] && fromLower < 2.0 * lengthReduced[k])) {
+                parser.fail(a.line, std::string("atom ") + std::to_string(a.id) + ": " + kAxis[k] + " = " +
+                                        formatNumber(a.position[k]) +
+                                        " lies more than one box length outside the box; allowed: [" +
+                                        formatNumber(lower[k] - lengthReduced[k]) + ", " +
+                                        formatNumber(lower[k] + 2.0 * lengthReduced[k]) + ")");
+            }
+        }
+    }
     LammpsData data;
     data.box = Box(lengthReduced * units.length);
     data.box.setStrain(tiltXy / lengthReduced.y());
@@ -508,6 +538,11 @@ LammpsData readLammpsData(const std::string& path, const UnitScale& units, doubl
         const AtomRecord& a = (*atoms)[static_cast<std::size_t>(i)];
         data.ids[i] = static_cast<int>(a.id);
         Vec3 r = (a.position - lower) * units.length;
+        if (!r.allFinite()) {
+            parser.fail(a.line, "atom " + std::to_string(a.id) +
+                                    ": its position overflows in SI units (length unit " +
+                                    formatNumber(units.length) + " m)");
+        }
         const double yUnwrappedFromBottom = r.y();
         Vec3i image = a.image;
         data.box.wrap(r, image);
@@ -527,6 +562,16 @@ LammpsData readLammpsData(const std::string& path, const UnitScale& units, doubl
             c.x() -= shearRate * yUnwrappedFromBottom;
             ps.velocity.col(i) = c;
             data.angularVelocity.col(i) = v.angularVelocity / units.time;
+        }
+        // Each value was finite in the file's units; the unit scale may still over- or underflow.
+        const bool finiteDynamics = ps.velocity.col(i).allFinite() && data.angularVelocity.col(i).allFinite();
+        if (!(ps.radius[i] > 0.0) || !(ps.mass[i] > 0.0) || !std::isfinite(ps.mass[i]) ||
+            !std::isfinite(ps.inverseMass[i]) || !finiteDynamics) {
+            std::ostringstream what;
+            what << "atom " << a.id << " in SI units: radius " << ps.radius[i] << " m, mass " << ps.mass[i]
+                 << " kg, velocities " << (finiteDynamics ? "finite" : "not finite")
+                 << "; the unit scale over- or underflows them, and every value must be finite (radius, mass > 0)";
+            parser.fail(a.line, what.str());
         }
     }
     return data;
