@@ -35,6 +35,7 @@ add_executable(unit_tests
   unit/metropolis_test.cpp
   unit/error_scaling_test.cpp
   unit/self_scattering_test.cpp
+  unit/checkpoint_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 # gmock: the matchers (HasSubstr, IsEmpty) are not all header-only; a Debug build references them.

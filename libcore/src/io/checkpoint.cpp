@@ -2,9 +2,16 @@
 /// Checkpoint groups and files.
 #include "core/io/checkpoint.hpp"
 
-#include <cstdlib>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
+#include <limits>
 #include <string_view>
+#include <system_error>
+#include <type_traits>
 
 namespace core::io {
 
@@ -14,16 +21,73 @@ std::span<const double> span(const Eigen::Matrix3Xd& m) { return {m.data(), stat
 
 Shape shapeOf(const Eigen::Matrix3Xd& m) { return {static_cast<Index>(m.cols()), 3}; }
 
-Eigen::Matrix3Xd readColumns(const H5File& file, const std::string& path, Index n)
+/// Shortest decimal that reads back to `x` (messages).
+std::string text(double x)
 {
-    const auto array = file.readDoubles(path);
-    if (static_cast<Index>(array.values.size()) != 3 * n)
-        throw InputError("checkpoint: " + path + " holds " + std::to_string(array.values.size()) +
-                         " numbers; expected " + std::to_string(3 * n));
-    Eigen::Matrix3Xd out(3, n);
-    std::copy(array.values.begin(), array.values.end(), out.data());
-    return out;
+    std::array<char, 32> buffer{};
+    const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+    return ec == std::errc() ? std::string(buffer.data(), end) : "?";
 }
+std::string text(std::int64_t k) { return std::to_string(k); }
+
+/// The state group of a file under validation: every rejection names the file and the group.
+class StateReader {
+public:
+    StateReader(const H5File& file, std::string group) : file_(file), group_(std::move(group)) {}
+
+    [[noreturn]] void fail(const std::string& what) const
+    {
+        throw InputError("checkpoint '" + file_.path() + "' " + group_ + ": " + what);
+    }
+    void require(bool ok, const std::string& what) const
+    {
+        if (!ok) fail(what);
+    }
+
+    /// `name`: 3 × n finite numbers.
+    Eigen::Matrix3Xd columns(const std::string& name, Index n) const
+    {
+        const auto array = file_.readDoubles(group_ + "/" + name);
+        require(static_cast<Index>(array.values.size()) == 3 * n,
+                name + " holds " + std::to_string(array.values.size()) + " numbers; expected " + std::to_string(3 * n));
+        require(std::all_of(array.values.begin(), array.values.end(), [](double x) { return std::isfinite(x); }),
+                name + " holds a number that is not finite");
+        Eigen::Matrix3Xd out(3, n);
+        std::copy(array.values.begin(), array.values.end(), out.data());
+        return out;
+    }
+
+    /// `name`: n numbers, each `ok`; `allowed` says which in messages.
+    template <class T, class Ok>
+    std::vector<T> values(const std::string& name, Index n, Ok ok, const char* allowed) const
+    {
+        std::vector<T> v;
+        if constexpr (std::is_same_v<T, double>) v = file_.readDoubles(group_ + "/" + name).values;
+        else v = file_.readInts(group_ + "/" + name).values;
+        require(n < 0 || static_cast<Index>(v.size()) == n,
+                name + " holds " + std::to_string(v.size()) + " numbers; expected " + std::to_string(n));
+        for (std::size_t k = 0; k < v.size(); ++k)
+            if (!ok(v[k])) fail(name + " [" + std::to_string(k) + "] = " + text(v[k]) + "; allowed: " + allowed);
+        return v;
+    }
+
+    /// Attribute `name` as a double satisfying `ok`.
+    template <class Ok>
+    double real(const char* name, Ok ok, const char* allowed) const
+    {
+        const double x = file_.doubleAttribute(group_, name);
+        if (!ok(x)) fail(std::string(name) + " = " + text(x) + "; allowed: " + allowed);
+        return x;
+    }
+
+private:
+    const H5File& file_;
+    std::string group_;
+};
+
+bool finite(double x) { return std::isfinite(x); }
+bool finiteNonNegative(double x) { return x >= 0.0 && std::isfinite(x); }
+bool finitePositive(double x) { return x > 0.0 && std::isfinite(x); }
 
 /// Fault injection for the checkpoint test: GRANTHERM_KILL_DURING_CHECKPOINT=k kills the process
 /// (SIGKILL, like `kill -9`) half-way through writing the k-th checkpoint file of this process.
@@ -105,24 +169,31 @@ void writeState(H5File& file, const std::string& group, const SimulationState& s
 SimulationState readState(const H5File& file, const std::string& group, std::map<std::string, double>* counters)
 {
     if (!file.hasObject(group)) throw InputError("checkpoint: the file has no group " + group);
-    if (file.intAttribute(group, "checkpoint_version") != kCheckpointVersion)
-        throw InputError("checkpoint: version " + std::to_string(file.intAttribute(group, "checkpoint_version")) +
-                         " is not the supported " + std::to_string(kCheckpointVersion));
-    const Index n = file.intAttribute(group, "particles");
+    const StateReader in(file, group);
+    const std::int64_t version = file.intAttribute(group, "checkpoint_version");
+    in.require(version == kCheckpointVersion,
+               "version " + std::to_string(version) + " is not the supported " + std::to_string(kCheckpointVersion));
+    // Pair indices are int32; the count is checked against the positions before anything of size
+    // n is allocated.
+    const std::int64_t particles = file.intAttribute(group, "particles");
+    in.require(particles >= 1 && particles <= std::numeric_limits<std::int32_t>::max(),
+               "particles = " + std::to_string(particles) + "; allowed: 1 to 2^31 - 1");
+    const Index n = particles;
+    const Eigen::Matrix3Xd position = in.columns("position", n);
     SimulationState s;
     s.particles = ParticleSystem(n);
     ParticleSystem& p = s.particles;
-    p.position = readColumns(file, group + "/position", n);
-    p.velocity = readColumns(file, group + "/velocity", n);
-    p.force = readColumns(file, group + "/force", n);
-    const auto image = file.readInts(group + "/image");
-    if (static_cast<Index>(image.values.size()) != 3 * n) throw InputError("checkpoint: image has the wrong size");
-    for (Index k = 0; k < 3 * n; ++k) p.image.data()[k] = static_cast<int>(image.values[static_cast<std::size_t>(k)]);
-    const auto radius = file.readDoubles(group + "/radius").values;
-    const auto mass = file.readDoubles(group + "/mass").values;
-    const auto species = file.readInts(group + "/species").values;
-    if (static_cast<Index>(radius.size()) != n || static_cast<Index>(mass.size()) != n || static_cast<Index>(species.size()) != n)
-        throw InputError("checkpoint: radius, mass or species has the wrong size");
+    p.position = position;
+    p.velocity = in.columns("velocity", n);
+    p.force = in.columns("force", n);
+    constexpr auto kIntMax = std::numeric_limits<int>::max();
+    const auto image = in.values<std::int64_t>("image", 3 * n, [](std::int64_t k) { return k >= -kIntMax && k <= kIntMax; },
+                                               "an int");
+    for (Index k = 0; k < 3 * n; ++k) p.image.data()[k] = static_cast<int>(image[static_cast<std::size_t>(k)]);
+    const auto radius = in.values<double>("radius", n, finitePositive, "> 0, finite");
+    const auto mass = in.values<double>("mass", n, finitePositive, "> 0, finite");
+    const auto species = in.values<std::int64_t>("species", n, [](std::int64_t k) { return k == kSmall || k == kLarge; },
+                                                 "0 (small) or 1 (large)");
     for (Index k = 0; k < n; ++k) {
         p.radius[k] = radius[static_cast<std::size_t>(k)];
         p.mass[k] = mass[static_cast<std::size_t>(k)];
@@ -131,32 +202,47 @@ SimulationState readState(const H5File& file, const std::string& group, std::map
     }
     if (file.intAttribute(group, "rotation") != 0) {
         p.enableRotation();
-        p.angularVelocity = readColumns(file, group + "/angular_velocity", n);
-        p.torque = readColumns(file, group + "/torque", n);
+        p.angularVelocity = in.columns("angular_velocity", n);
+        p.torque = in.columns("torque", n);
     }
     const auto box = file.readDoubles(group + "/box_length").values;
-    if (box.size() != 3) throw InputError("checkpoint: box_length must hold 3 numbers");
+    in.require(box.size() == 3, "box_length must hold 3 numbers");
+    in.require(finitePositive(box[0]) && finitePositive(box[1]) && finitePositive(box[2]), "box_length must be > 0 and finite");
     s.box = Box(Vec3(box[0], box[1], box[2]));
-    s.box.restore(file.doubleAttribute(group, "strain"), file.doubleAttribute(group, "box_offset"));
-    s.timeStep = file.doubleAttribute(group, "time_step");
-    s.shearRate = file.doubleAttribute(group, "shear_rate");
-    s.drag = file.doubleAttribute(group, "drag");
-    s.time = file.doubleAttribute(group, "time");
+    // Positions are wrapped into [0, L) as they are written; one box length either side is
+    // allowed, and keeps the image counts of the next wrap small.
+    for (Index i = 0; i < n; ++i)
+        for (int a = 0; a < 3; ++a)
+            in.require(p.position(a, i) >= -box[a] && p.position(a, i) < 2.0 * box[a],
+                       "position of particle " + std::to_string(i) + " lies outside the box");
+    const double strain = in.real("strain", finite, "finite");
+    const double offset = in.real("box_offset", [&](double x) { return x >= 0.0 && x < box[0]; }, "in [0, L_x)");
+    s.box.restore(strain, offset);
+    s.timeStep = in.real("time_step", finiteNonNegative, ">= 0, finite");
+    s.shearRate = in.real("shear_rate", finite, "finite");
+    s.drag = in.real("drag", finiteNonNegative, ">= 0, finite");
+    s.time = in.real("time", finite, "finite");
     s.step = file.intAttribute(group, "step");
-    s.skin = file.doubleAttribute(group, "skin");
-    const auto pairs = file.readInts(group + "/neighbor_pairs").values;
+    in.require(s.step >= 0, "step = " + std::to_string(s.step) + "; allowed: >= 0");
+    s.skin = in.real("skin", finiteNonNegative, ">= 0, finite");
+    const auto pairs = in.values<std::int64_t>("neighbor_pairs", -1, [&](std::int64_t k) { return k >= 0 && k < n; },
+                                               "a particle index in [0, N)");
+    in.require(pairs.size() % 2 == 0, "neighbor_pairs holds an odd count of indices; pairs (i, j) are required");
     s.neighbors.pairs.resize(pairs.size() / 2);
-    for (std::size_t k = 0; k < s.neighbors.pairs.size(); ++k)
+    for (std::size_t k = 0; k < s.neighbors.pairs.size(); ++k) {
+        in.require(pairs[2 * k] != pairs[2 * k + 1], "neighbor pair " + std::to_string(k) + " joins a particle to itself");
         s.neighbors.pairs[k] = {static_cast<std::int32_t>(pairs[2 * k]), static_cast<std::int32_t>(pairs[2 * k + 1])};
-    s.neighbors.referencePosition = readColumns(file, group + "/neighbor_reference_position", n);
-    s.neighbors.referenceStrain = file.doubleAttribute(group, "neighbor_reference_strain");
-    s.neighbors.maxRadius = file.doubleAttribute(group, "neighbor_max_radius");
+    }
+    s.neighbors.referencePosition = in.columns("neighbor_reference_position", n);
+    s.neighbors.referenceStrain = in.real("neighbor_reference_strain", finite, "finite");
+    s.neighbors.maxRadius = in.real("neighbor_max_radius", finiteNonNegative, ">= 0, finite");
     s.neighbors.builds = file.intAttribute(group, "neighbor_builds");
-    s.history = file.readDoubles(group + "/contact_history").values;
+    s.history = in.values<double>("contact_history", -1, finite, "finite");
     if (file.intAttribute(group, "has_bath") != 0) {
-        s.bath = integrate::Langevin{file.doubleAttribute(group, "bath_temperature"), file.doubleAttribute(group, "bath_friction")};
+        s.bath = integrate::Langevin{in.real("bath_temperature", finiteNonNegative, ">= 0, finite"),
+                                     in.real("bath_friction", finitePositive, "> 0, finite")};
         s.bathSeed = file.uintAttribute(group, "bath_seed");
-        const auto noise = file.readInts(group + "/noise_state").values;
+        const auto noise = in.values<std::int64_t>("noise_state", -1, [](std::int64_t b) { return b >= 0 && b <= 255; }, "a byte");
         s.noise.assign(noise.begin(), noise.end());
     }
     if (counters) {
