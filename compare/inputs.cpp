@@ -35,7 +35,25 @@ void checkKind(const core::io::H5File& f, const std::string& path, const std::st
 double scalar(const core::io::H5File& f, const std::string& path, const std::string& object)
 {
     if (!f.hasObject(object)) throw core::InputError(path + ": missing result " + object);
-    return f.readDoubles(object).values.at(0);
+    const std::vector<double> values = f.readDoubles(object).values;
+    if (values.empty()) throw core::InputError(path + ": result " + object + " is empty; one number is required");
+    return values.front();
+}
+
+/// A number written as a string attribute of /parameters (the resolved keys).
+double parameter(const core::io::H5File& f, const std::string& path, const std::string& key)
+{
+    const std::string text = f.stringAttribute("/parameters", key);
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value))
+        throw core::InputError(path + ": /parameters " + key + " = '" + text + "' is not a finite number");
+    return value;
 }
 
 std::string codeVersion(const core::io::H5File& f)
@@ -55,6 +73,13 @@ SystemSize systemSize(const core::io::H5File& f, const std::string& path)
 {
     if (!f.hasObject("/particles/all/radius")) throw core::InputError(path + ": missing /particles/all/radius (the system's size)");
     const std::vector<double> radius = f.readDoubles("/particles/all/radius").values;
+    if (radius.empty()) throw core::InputError(path + ": /particles/all/radius is empty (no particles)");
+    for (double r : radius)
+        if (!(r > 0.0) || !std::isfinite(r)) {
+            std::ostringstream m;
+            m << path << ": /particles/all/radius holds " << r << "; every radius must be > 0 and finite";
+            throw core::InputError(m.str());
+        }
     double volume = 0.0;
     const std::vector<double> e = f.hasObject("/particles/all/box/edges/value") ? f.readDoubles("/particles/all/box/edges/value").values
                                                                                 : std::vector<double>{};
@@ -63,13 +88,22 @@ SystemSize systemSize(const core::io::H5File& f, const std::string& path)
     } else if (f.hasObject("/prepared/box_length")) {
         // replica_exchange writes no snapshot: its box is the prepared packing's (fixed volume).
         const std::vector<double> l = f.readDoubles("/prepared/box_length").values;
-        volume = l.at(0) * l.at(1) * l.at(2);
+        if (l.size() != 3) throw core::InputError(path + ": /prepared/box_length holds " + std::to_string(l.size()) + " numbers; 3 are required");
+        volume = l[0] * l[1] * l[2];
     } else {
         throw core::InputError(path + ": neither a frame of /particles/all/box/edges/value nor /prepared/box_length (the system's size)");
     }
     double spheres = 0.0;
     for (double r : radius) spheres += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    return {static_cast<core::Index>(radius.size()), spheres / volume};
+    const double phi = spheres / volume;
+    // A NaN φ would pass checkSameSystem's tolerance test against any other input.
+    if (!(volume > 0.0) || !std::isfinite(phi) || !(phi > 0.0)) {
+        std::ostringstream m;
+        m << path << ": the box volume " << volume << " m^3 gives the volume fraction " << phi
+          << "; a finite volume fraction > 0 is required";
+        throw core::InputError(m.str());
+    }
+    return {static_cast<core::Index>(radius.size()), phi};
 }
 
 // The parts both kinds of input share: the kind check, the file, its code version and its system.
@@ -217,8 +251,8 @@ AnnealInput readEnsemble(const std::string& path, core::Index blocks)
     const std::size_t rungs = temperature.size();
     if (rungs < 2 || energy.size() != step.size() * rungs || converged.size() != energy.size())
         throw core::InputError(path + ": /ladder/inherent/E_inherent does not hold one value per rung and quench");
-    const double discard = std::stod(f.stringAttribute("/parameters", "measure.discard"));
-    const double steps = std::stod(f.stringAttribute("/parameters", "run.steps"));
+    const double discard = parameter(f, path, "measure.discard");
+    const double steps = parameter(f, path, "run.steps");
     // The quenches of the production after the discarded start, as replica_exchange's own averages.
     std::vector<std::size_t> kept;
     for (std::size_t q = 0; q < step.size(); ++q)

@@ -36,6 +36,7 @@ add_executable(unit_tests
   unit/error_scaling_test.cpp
   unit/self_scattering_test.cpp
   unit/checkpoint_test.cpp
+  unit/compare_inputs_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 # gmock: the matchers (HasSubstr, IsEmpty) are not all header-only; a Debug build references them.
