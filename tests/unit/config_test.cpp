@@ -48,6 +48,19 @@ TEST(ShearMdConfig, UnknownSceneKeyIsAnErrorNamingIt)
     }
 }
 
+// Found by fuzzing (tests/fuzz/anneal_config_fuzz.cpp): Boost's message for this unknown key
+// replaced %original_token% by a text that contains it, forever (a hang, then out of memory).
+TEST(ShearMdConfig, KeyThatContainsABoostPlaceholderIsAnErrorNotAHang)
+{
+    const std::string scene = writeScene("placeholder.ini", "[material]\ndamping-ra%original_token%tio = 0.2\n");
+    try {
+        parseArgs({"--scene", scene, "--out", "x.h5"});
+        ADD_FAILURE() << "an unknown key was accepted";
+    } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("material.damping-ra<%>original_token<%>tio"), std::string::npos) << e.what();
+    }
+}
+
 TEST(ShearMdConfig, ResolvedKeysListEveryOptionWithAUnit)
 {
     const auto config = parseArgs({"--out", ::testing::TempDir() + "/x.h5"});

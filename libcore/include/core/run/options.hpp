@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,25 @@ inline std::vector<std::pair<std::string, std::string>> resolvedKeys(const boost
     return out;
 }
 
+/// Boost.Program_options fills an error message by replacing "%name%" placeholders until none is
+/// left, so a key or value that itself contains one (a scene key "a%original_token%b") never
+/// ends: the message grows until memory runs out. Each '%' of the substituted text becomes "<%>",
+/// which no placeholder matches, before the message is built.
+inline void defusePlaceholders(boost::program_options::error_with_option_name& e)
+{
+    struct Access : boost::program_options::error_with_option_name {
+        static std::map<std::string, std::string>& substitutions(error_with_option_name& x)
+        {
+            return x.*(&Access::m_substitutions);
+        }
+    };
+    for (auto& entry : Access::substitutions(e)) {
+        std::string defused;
+        for (const char c : entry.second) defused += c == '%' ? std::string("<%>") : std::string(1, c);
+        entry.second = defused;
+    }
+}
+
 /// Parses the command line (options `cli`, which must define "scene", and `scene`) and then the
 /// scene file named by --scene, if any, into bound variables. The command line is stored first:
 /// Program_options keeps the first value stored, so it wins over the scene file.
@@ -90,6 +110,9 @@ inline void parseCommandLineAndScene(int argc, const char* const argv[],
             po::store(po::parse_config_file(in, scene, false), vm);
         }
         po::notify(vm);
+    } catch (po::error_with_option_name& e) {
+        defusePlaceholders(e);
+        throw InputError(std::string(e.what()) + " (" + program + " --help lists every key)");
     } catch (const po::error& e) {
         throw InputError(std::string(e.what()) + " (" + program + " --help lists every key)");
     }
