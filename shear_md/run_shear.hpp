@@ -172,7 +172,11 @@ private:
                 throw InputError("packing.from = '" + config_.from + "' holds no prepared packing (/prepared); "
                                  "make one with run.stages = prepare");
             s = io::readState(in, "/prepared");
-            preparedPressure_ = in.readDoubles("/packing/pressure").values.at(0);
+            const auto pressure = in.readDoubles("/packing/pressure").values;
+            if (pressure.size() != 1 || !std::isfinite(pressure[0]) || pressure[0] < 0.0)
+                throw InputError("packing.from = '" + config_.from + "': /packing/pressure is not one finite pressure >= 0; "
+                                 "make the file with run.stages = prepare");
+            preparedPressure_ = pressure[0];
             return s;
         }
         io::LammpsData data = io::readLammpsData(config_.from, lammpsUnits(), 0.0);

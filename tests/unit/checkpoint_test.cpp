@@ -3,6 +3,7 @@
 /// written by writeState reads back, and a damaged one is refused with an InputError that names
 /// the file, the group and what is wrong (cases found by tests/fuzz/prepared_state_fuzz.cpp).
 #include "core/io/checkpoint.hpp"
+#include "core/io/h5_state_archive.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -134,4 +135,25 @@ TEST(CheckpointRead, BoxAndClocksOutOfRangeAreRejected)
     const std::vector<double> box{1e-3, 0.0, 1e-3};
     EXPECT_THAT(damagedError("box.h5", [&](H5File& f) { f.writeDataset("/prepared/box_length", std::span<const double>(box), {3}, "m"); }),
                 HasSubstr("box_length must be > 0 and finite"));
+}
+
+TEST(CheckpointRead, ArchivedMatrixWithANegativeShapeIsRejected)
+{
+    // A damaged rows attribute must be an InputError, not an Eigen assertion on a negative size.
+    const std::string path = tempPath("negative_shape.h5");
+    {
+        H5File file = H5File::create(path);
+        core::io::H5StateArchive archive(file, "/measurements");
+        archive.put("sum", Eigen::MatrixXd::Ones(2, 3));
+        file.setAttribute("/measurements/sum", "rows", static_cast<std::int64_t>(-2));
+        file.commit();
+    }
+    const H5File file = H5File::openReadOnly(path);
+    const core::io::H5StateArchive archive(file, "/measurements");
+    try {
+        archive.get("sum");
+        FAIL() << "a negative shape was accepted";
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("negative shape"));
+    }
 }

@@ -4,6 +4,8 @@
 
 #include "core/io/checkpoint.hpp"
 
+#include <string>
+
 namespace core::io {
 
 void H5StateArchive::put(const std::string& name, const Eigen::MatrixXd& value)
@@ -25,6 +27,9 @@ Eigen::MatrixXd H5StateArchive::get(const std::string& name) const
     if (!readOnly_->hasObject(path)) throw InputError("checkpoint '" + readOnly_->path() + "' lacks " + path);
     const auto rows = static_cast<Index>(readOnly_->intAttribute(path, "rows"));
     const auto cols = static_cast<Index>(readOnly_->intAttribute(path, "cols"));
+    if (rows < 0 || cols < 0)
+        throw InputError("checkpoint '" + readOnly_->path() + "': " + path + " has a negative shape (" +
+                         std::to_string(rows) + " x " + std::to_string(cols) + ")");
     if (rows * cols == 0) return Eigen::MatrixXd(rows, cols);
     Eigen::MatrixXd value = readOnly_->readMatrix(path);
     if (value.rows() != rows || value.cols() != cols)
