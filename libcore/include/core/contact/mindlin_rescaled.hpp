@@ -4,6 +4,7 @@
 
 #include "core/contact/contact_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace core::contact {
@@ -68,8 +69,11 @@ struct MindlinRescaled {
             const double lengthAfter2 = lengthBefore2 - along * along;
             if (lengthAfter2 > 0.0) force *= std::sqrt(lengthBefore2 / lengthAfter2);
         }
+        // a/a_prev when unloading, exactly 1 otherwise (and for a new contact, a_prev = 0), without
+        // a branch: in a sheared packing about half the contacts unload at each step, and the
+        // branch was mispredicted ~0.5 times per contact (callgrind's branch simulation).
         const double a = g.contactRadius;
-        if (a < history.contactRadius) force *= a / history.contactRadius;
+        force *= a / std::max(history.contactRadius, a);
         history.contactRadius = a;
 
         const Vec3 tangentialVelocity = g.relativeVelocity - g.normalSpeed * g.normal;
