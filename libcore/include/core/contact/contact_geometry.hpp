@@ -32,4 +32,18 @@ inline void completeGeometry(ContactGeometry& g)
     g.contactRadius = std::sqrt(g.effectiveRadius * g.overlap);
 }
 
+/// Turns a tangential history vector (a spring's stretch or force) into the tangent plane of the
+/// current normal keeping its length: the pair has turned rigidly. n is a unit vector, so the
+/// projected length is known without a second norm.
+[[gnu::always_inline]] inline void turnIntoTangentPlane(Vec3& v, const Vec3& normal)
+{
+    const double lengthBefore2 = v.squaredNorm();
+    if (lengthBefore2 > 0.0) {
+        const double along = v.dot(normal);
+        v -= along * normal;
+        const double lengthAfter2 = lengthBefore2 - along * along;
+        if (lengthAfter2 > 0.0) v *= std::sqrt(lengthBefore2 / lengthAfter2);
+    }
+}
+
 } // namespace core::contact

@@ -49,15 +49,7 @@ struct Mindlin {
                                          double dt) const
     {
         Vec3& xi = history.displacement;
-        // Rotate into the current tangent plane, keeping |ξ| (the pair has turned rigidly); n is a
-        // unit vector, so the projected length is known without a second norm.
-        const double lengthBefore2 = xi.squaredNorm();
-        if (lengthBefore2 > 0.0) {
-            const double along = xi.dot(g.normal);
-            xi -= along * g.normal;
-            const double lengthAfter2 = lengthBefore2 - along * along;
-            if (lengthAfter2 > 0.0) xi *= std::sqrt(lengthBefore2 / lengthAfter2);
-        }
+        turnIntoTangentPlane(xi, g.normal);
 
         const Vec3 tangentialVelocity = g.relativeVelocity - g.normalSpeed * g.normal;
         xi += tangentialVelocity * dt;

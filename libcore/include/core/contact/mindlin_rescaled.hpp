@@ -61,14 +61,7 @@ struct MindlinRescaled {
                                          double dt) const
     {
         Vec3& force = history.force;
-        // Turn into the current tangent plane keeping |F_t| (the pair has turned rigidly).
-        const double lengthBefore2 = force.squaredNorm();
-        if (lengthBefore2 > 0.0) {
-            const double along = force.dot(g.normal);
-            force -= along * g.normal;
-            const double lengthAfter2 = lengthBefore2 - along * along;
-            if (lengthAfter2 > 0.0) force *= std::sqrt(lengthBefore2 / lengthAfter2);
-        }
+        turnIntoTangentPlane(force, g.normal);
         // a/a_prev when unloading, exactly 1 otherwise (and for a new contact, a_prev = 0), without
         // a branch: in a sheared packing about half the contacts unload at each step, and the
         // branch was mispredicted ~0.5 times per contact (callgrind's branch simulation).
