@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/contact/contact_geometry.hpp"
+#include "core/contact/mindlin.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,10 +25,7 @@ namespace core::contact {
 /// total-displacement form (mindlin.hpp, LAMMPS `mindlin`) gains ∫ ½|ξ|² dk_t instead: +2.5e-4 of
 /// the impact energy in a sticking oblique collision.
 struct MindlinRescaled {
-    struct Params {
-        double effectiveShearModulus; ///< G* = G/[2(2−ν)] [Pa]
-        double friction;              ///< μ ≥ 0
-    };
+    using Params = Mindlin::Params; ///< G* and μ, as for the total-displacement spring
     struct History {
         Vec3 force = Vec3::Zero();  ///< F_t on i [N], in the tangent plane
         double contactRadius = 0.0; ///< a at the previous evaluation [m]; 0 for a new contact
@@ -49,11 +47,8 @@ struct MindlinRescaled {
     static constexpr bool needsRotation = true;
     Params params;
 
-    /// Tangential stiffness 8G*√(R*δ) [N/m].
-    double stiffness(double overlap, double effectiveRadius) const
-    {
-        return 8.0 * params.effectiveShearModulus * std::sqrt(effectiveRadius * overlap);
-    }
+    /// Tangential stiffness 8G*√(R*δ) [N/m], the same as the total-displacement spring's.
+    double stiffness(double overlap, double effectiveRadius) const { return Mindlin{params}.stiffness(overlap, effectiveRadius); }
 
     /// Updates F_t over dt and returns it (the tangential force on i) [N].
     /// @param normalForce the normal force magnitude on this contact (≥ 0) [N]
