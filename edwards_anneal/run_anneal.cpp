@@ -10,6 +10,7 @@
 #include "core/io/h5_file.hpp"
 #include "core/io/h5md_writer.hpp"
 #include "core/observe/thermo.hpp"
+#include "core/prepare/cursor_counters.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/run/progress_line.hpp"
 #include "core/run/resume_check.hpp"
@@ -117,6 +118,10 @@ public:
             resumed = core::io::readCheckpointFile(checkpointPath(), counters);
             file_.emplace(core::io::H5File::openForAppend(config_.out + ".tmp"));
             core::run::requireSameConfiguration(*file_, resolvedKeys(config_), {"run.checkpoint-interval"});
+        } else {
+            file_.emplace(core::io::H5File::create(config_.out));
+        }
+        if (resumed && !core::prepare::inPreparation(counters)) {
             if (!file_->hasObject("/prepared")) throw core::InputError("--resume: '" + config_.out + ".tmp' holds no /prepared state");
             prepared_ = core::io::readState(*file_, "/prepared");
             energyUnit_ = file_->doubleAttribute("/paths", "temperature_unit");
@@ -124,9 +129,10 @@ public:
             writer_.emplace(*file_, prepared_.particles, metadata());
             std::cout << "resuming from " << checkpointPath() << "\n";
         } else {
-            file_.emplace(core::io::H5File::create(config_.out));
-            prepared_ = preparedState();
-            writer_.emplace(*file_, prepared_.particles, metadata());
+            // Afresh, or continuing a preparation that a kill interrupted: then no path has begun.
+            prepared_ = resumed ? continuedPreparation(*resumed, counters) : preparedState();
+            resumed.reset();
+            counters.clear();
             chooseScales();
             writer_->writeSnapshot(0, 0.0, prepared_.particles, prepared_.box, 0.0);
             file_->writeString("/parameters/schedule", schedule_.text, "", "the annealing schedule file as read");
@@ -176,29 +182,63 @@ private:
         return m;
     }
 
+    using PreparationLaw = core::contact::FrictionlessHertz;
+
+    PreparationLaw preparationLaw() const
+    {
+        return {core::contact::Hertz{{config_.material.effectiveModulus(), config_.material.dampingRatio}}, {}};
+    }
+
     /// The packing the roots start from: packing.from, or the engine's protocol (insertion,
     /// compression with drag, relaxation), as shear_md's prepare stage.
     core::SimulationState preparedState()
     {
         using namespace core;
-        using Law = contact::FrictionlessHertz;
         if (!config_.from.empty()) {
             const io::H5File in = io::H5File::openReadOnly(config_.from);
             if (!in.hasObject("/prepared"))
                 throw InputError("packing.from = '" + config_.from + "' holds no prepared packing (/prepared)");
             SimulationState s = io::readState(in, "/prepared");
             s.particles.velocity.setZero();
+            writer_.emplace(*file_, s.particles, metadata());
             writeState(s, "/prepared");
             return s;
         }
         const prepare::Insertion in = prepare::insertRandomly(config_.packing, config_.material.density);
-        const Law law{contact::Hertz{{config_.material.effectiveModulus(), config_.material.dampingRatio}}, {}};
-        Simulation<Law> sim(in.particles, in.box, law, config_.skin,
-                            integrate::chooseTimeStep(config_.material, in.particles, 0.0));
-        const double tau = prepare::preparationTimeUnit(config_.packing, config_.material);
-        sim.setDrag(sim.particles().mass.maxCoeff() / (config_.protocol.dampingTime * tau));
+        Simulation<PreparationLaw> sim(in.particles, in.box, preparationLaw(), config_.skin,
+                                       integrate::chooseTimeStep(config_.material, in.particles, 0.0));
+        sim.setDrag(sim.particles().mass.maxCoeff() / (config_.protocol.dampingTime * preparationTimeUnit()));
+        writer_.emplace(*file_, sim.particles(), metadata());
+        return prepare(sim, {});
+    }
+
+    /// The preparation continued from its checkpoint (`counters` at stage 0).
+    core::SimulationState continuedPreparation(const core::SimulationState& resumed, const std::map<std::string, double>& counters)
+    {
+        auto sim = core::Simulation<PreparationLaw>::fromState(resumed, preparationLaw());
+        writer_.emplace(*file_, sim.particles(), metadata());
+        writer_->discardFramesAfter(-1); // the packing's snapshot, if the kill came after it
+        std::cout << "resumed from " << checkpointPath() << " at step " << resumed.step << " of the preparation\n";
+        return prepare(sim, core::prepare::cursorOf(counters));
+    }
+
+    double preparationTimeUnit() const { return core::prepare::preparationTimeUnit(config_.packing, config_.material); }
+
+    /// Compression and relaxation from `cursor` on, checkpointed every run.checkpoint-interval
+    /// (stage 0 of the counters), so a kill loses at most one interval here too.
+    core::SimulationState prepare(core::Simulation<PreparationLaw>& sim, core::prepare::PreparationCursor cursor)
+    {
+        using namespace core;
+        const auto checkpoint = [&](const prepare::PreparationCursor& c) {
+            const auto now = std::chrono::steady_clock::now();
+            if (std::chrono::duration<double>(now - lastCheckpoint_).count() < config_.checkpointInterval) return;
+            writer_->flush(); // the output file as it stands, to be reopened on resume
+            io::writeCheckpointFile(checkpointPath(), sim.state(), prepare::countersOf(c));
+            lastCheckpoint_ = std::chrono::steady_clock::now();
+        };
         const auto report = [&](const char* stage, double f) { progress_(stage, f); };
-        const prepare::PackingState state = prepare::compress(sim, config_.material, tau, config_.phi, config_.protocol, report);
+        const prepare::PackingState state = prepare::compress(sim, config_.material, preparationTimeUnit(), config_.phi,
+                                                              config_.protocol, report, &cursor, checkpoint);
         progress_.done();
         std::cout << "prepared: phi = " << std::setprecision(5) << state.phi << "  P = " << std::setprecision(4)
                   << state.pressure << " Pa  Z = " << state.coordination << " (" << state.rattlers
@@ -292,7 +332,6 @@ private:
         for (auto it = series.rbegin(); it != series.rend(); ++it)
             if ((*it)->frames() > keep) (*it)->truncate(keep);
 
-        auto lastCheckpoint = std::chrono::steady_clock::now();
         const Index pathSteps = path.totalSteps();
         Index done = 0;
         for (std::size_t s = 0; s < firstSegment; ++s) done += path.segments[s].steps;
@@ -315,7 +354,7 @@ private:
                 if (s % schedule_.sampleEvery != 0 && s != seg.steps) continue;
                 record(*sampler, series, static_cast<double>(sg));
                 const auto now = std::chrono::steady_clock::now();
-                if (std::chrono::duration<double>(now - lastCheckpoint).count() >= config_.checkpointInterval &&
+                if (std::chrono::duration<double>(now - lastCheckpoint_).count() >= config_.checkpointInterval &&
                     s < seg.steps) {
                     for (auto* x : series) x->flush();
                     const auto clock = sampler->recheckClock();
@@ -324,7 +363,7 @@ private:
                                                    {"step_in_segment", static_cast<double>(s)},
                                                    {"last_recheck", static_cast<double>(clock.lastRecheck)},
                                                    {"stiffness_at_recheck", clock.stiffness}, {"omega_dt", clock.omegaDt}});
-                    lastCheckpoint = std::chrono::steady_clock::now();
+                    lastCheckpoint_ = std::chrono::steady_clock::now();
                 }
                 std::ostringstream detail;
                 detail << "path " << path.name << " segment " << sg + 1 << "/" << path.segments.size() << ", T_aux "
@@ -528,6 +567,9 @@ private:
     core::edwards::AnnealingSchedule schedule_;
     core::contact::Hertz hertz_;
     core::run::ProgressLine progress_;
+    /// When the last checkpoint was written (or the run began): one clock for the preparation and
+    /// every path, so that no stretch of the run goes longer than one interval without one.
+    std::chrono::steady_clock::time_point lastCheckpoint_ = std::chrono::steady_clock::now();
     std::optional<core::io::H5File> file_;
     std::optional<core::io::H5mdWriter> writer_;
     core::SimulationState prepared_;

@@ -24,6 +24,7 @@
 #include "core/observe/linear_fit.hpp"
 #include "core/observe/self_scattering.hpp"
 #include "core/observe/thermo.hpp"
+#include "core/prepare/cursor_counters.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/simulation.hpp"
 #include "core/switch_on_response.hpp"
@@ -94,13 +95,13 @@ public:
 
         std::optional<core::Simulation<Law>> sim;
         // A checkpoint of the preparation (stage 0) continues it; one of the shear (stage 1) the shear.
-        const bool inPreparation = resumed && counters.at("stage") == 0.0;
+        const bool inPreparation = resumed && core::prepare::inPreparation(counters);
         if (resumed) {
             sim.emplace(core::Simulation<Law>::fromState(*resumed, law_));
             std::cout << "resumed from " << checkpointPath() << " at step " << resumed->step
                       << (inPreparation ? " of the preparation" : "") << "\n";
             sim->setThreads(config_.threads);
-            if (inPreparation) prepare(*sim, cursorOf(counters));
+            if (inPreparation) prepare(*sim, core::prepare::cursorOf(counters));
         } else {
             sim.emplace(initialSimulation());
         }
@@ -217,7 +218,7 @@ private:
             const auto now = std::chrono::steady_clock::now();
             if (std::chrono::duration<double>(now - lastCheckpoint_).count() < config_.checkpointInterval) return;
             writer_->flush(); // the output file as it stands, to be reopened on resume
-            io::writeCheckpointFile(checkpointPath(), sim.state(), countersOf(c));
+            io::writeCheckpointFile(checkpointPath(), sim.state(), prepare::countersOf(c));
             lastCheckpoint_ = std::chrono::steady_clock::now();
         };
         const double compressTo = std::max(config_.phi, config_.expandFrom);
@@ -236,45 +237,6 @@ private:
         progress_.done();
         printState("prepared", state, config_.material.effectiveModulus());
         writePacking(sim, state);
-    }
-
-    /// The preparation cursor as checkpoint counters (stage 0), and back.
-    static std::map<std::string, double> countersOf(const core::prepare::PreparationCursor& c)
-    {
-        const core::prepare::PackingState& p = c.previous;
-        return {{"stage", 0.0}, {"phase", c.phase}, {"start_length", c.startLength}, {"final_length", c.finalLength},
-                {"elapsed", c.elapsed}, {"since_adapt", static_cast<double>(c.sinceAdapt)},
-                {"relaxing", c.relaxing ? 1.0 : 0.0}, {"relax_start", c.relaxStart}, {"expansion_phi", c.expansionPhi},
-                {"window_steps", static_cast<double>(c.windowSteps)}, {"window_done", static_cast<double>(c.windowDone)},
-                {"previous_phi", p.phi}, {"previous_pressure", p.pressure}, {"previous_coordination", p.coordination},
-                {"previous_rattlers", static_cast<double>(p.rattlers)}, {"previous_elastic_energy", p.elasticEnergy},
-                {"previous_kinetic_energy", p.kineticEnergy}, {"previous_max_overlap", p.maxRelativeOverlap},
-                {"previous_converged", p.converged ? 1.0 : 0.0}, {"previous_time", p.time}};
-    }
-    static core::prepare::PreparationCursor cursorOf(const std::map<std::string, double>& m)
-    {
-        core::prepare::PreparationCursor c;
-        c.phase = static_cast<int>(m.at("phase"));
-        c.startLength = m.at("start_length");
-        c.finalLength = m.at("final_length");
-        c.elapsed = m.at("elapsed");
-        c.sinceAdapt = static_cast<core::Index>(m.at("since_adapt"));
-        c.relaxing = m.at("relaxing") != 0.0;
-        c.relaxStart = m.at("relax_start");
-        c.expansionPhi = m.at("expansion_phi");
-        c.windowSteps = static_cast<core::Index>(m.at("window_steps"));
-        c.windowDone = static_cast<core::Index>(m.at("window_done"));
-        core::prepare::PackingState& p = c.previous;
-        p.phi = m.at("previous_phi");
-        p.pressure = m.at("previous_pressure");
-        p.coordination = m.at("previous_coordination");
-        p.rattlers = static_cast<core::Index>(m.at("previous_rattlers"));
-        p.elasticEnergy = m.at("previous_elastic_energy");
-        p.kineticEnergy = m.at("previous_kinetic_energy");
-        p.maxRelativeOverlap = m.at("previous_max_overlap");
-        p.converged = m.at("previous_converged") != 0.0;
-        p.time = m.at("previous_time");
-        return c;
     }
 
     void writePacking(core::Simulation<Law>& sim, const core::prepare::PackingState& s)

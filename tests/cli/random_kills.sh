@@ -7,8 +7,8 @@
 # GROUPS, wall times aside). With --run.checkpoint-interval I in the command, a kill that finds a
 # checkpoint must lose at most I + 0.15 s of wall time since it was written (the program checks the
 # clock at each sample: one sample period, about 0.05 s here, plus a checkpoint write, with 2x
-# margin for a loaded machine). A kill before the first checkpoint (during the preparation, which
-# is not checkpointed, or the first interval) is reported with what it lost.
+# margin for a loaded machine). The preparation is checkpointed too; a kill before the first
+# checkpoint (within the first interval) is reported with what it lost.
 #   random_kills.sh <work-dir> <kills> <seed> <groups,comma,separated> -- <program> <args...>
 # The program gets --out <file> appended.
 set -u
