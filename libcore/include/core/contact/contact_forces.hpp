@@ -104,6 +104,23 @@ template <bool kObserve, class Law>
     }
 }
 
+/// Applies the law to the slots [begin, end). `flatten` inlines everything below it (the image
+/// separation, the law, Eigen's small-vector operations): without it GCC's growth limits for a
+/// function this large left Box::separation and two Eigen assignments as calls, and their results
+/// came back through the stack by loads wider than the stores (store-forwarding stalls: 20% of a
+/// frictional step under perf).
+template <bool kObserve, class Law>
+[[gnu::flatten]] void contactsOfSlots(const Law& law, const ParticleSystem& particles, const Box& box,
+                                      const neighbor::NeighborList& neighbors, ContactStoreFor<Law>& store,
+                                      double shearRate, double dt, std::size_t begin, std::size_t end,
+                                      Eigen::Matrix3Xd& force, Eigen::Matrix3Xd& torque, ContactSummary& summary,
+                                      std::size_t& worstSlot, std::vector<neighbor::Pair>* contactPairs)
+{
+    for (std::size_t slot = begin; slot < end; ++slot)
+        contactOfSlot<kObserve>(law, particles, box, neighbors, store, shearRate, dt, slot, force, torque, summary,
+                                worstSlot, contactPairs);
+}
+
 /// Adds the contact forces (and torques, when the law needs rotation) of every pair in the list to
 /// particles.force / particles.torque, using the peculiar velocities stored in `particles` (the
 /// half-step velocities in velocity Verlet). Newton III holds pair by pair.
@@ -124,9 +141,8 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
     ContactSummary summary;
     std::size_t worstSlot = slots;
     if (threads <= 1 || buffers == nullptr) {
-        for (std::size_t slot = 0; slot < slots; ++slot)
-            contactOfSlot<kObserve>(law, particles, box, neighbors, store, shearRate, dt, slot, particles.force,
-                                    particles.torque, summary, worstSlot, contactPairs);
+        contactsOfSlots<kObserve>(law, particles, box, neighbors, store, shearRate, dt, 0, slots, particles.force,
+                                  particles.torque, summary, worstSlot, contactPairs);
     } else {
         const auto n = particles.size();
         buffers->force.resize(static_cast<std::size_t>(threads));
@@ -154,9 +170,8 @@ ContactSummary accumulateContactForces(const Law& law, ParticleSystem& particles
             // per contact made two threads slower than one (false sharing).
             ContactSummary local;
             std::size_t localWorst = slots;
-            for (std::size_t slot = begin; slot < end; ++slot)
-                contactOfSlot<kObserve>(law, particles, box, neighbors, store, shearRate, dt, slot, force, torque,
-                                        local, localWorst, contacts);
+            contactsOfSlots<kObserve>(law, particles, box, neighbors, store, shearRate, dt, begin, end, force, torque,
+                                      local, localWorst, contacts);
             partial[k] = local;
             worst[k] = localWorst;
         }

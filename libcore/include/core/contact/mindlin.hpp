@@ -48,7 +48,7 @@ struct Mindlin {
     [[gnu::always_inline]] Vec3 evaluate(const ContactGeometry& g, double normalForce, History& history,
                                          double dt) const
     {
-        Vec3& xi = history.displacement;
+        Vec3 xi = history.displacement; // a local copy, as in MindlinRescaled::evaluate
         turnIntoTangentPlane(xi, g.normal);
 
         const Vec3 tangentialVelocity = g.relativeVelocity - g.normalSpeed * g.normal;
@@ -63,6 +63,7 @@ struct Mindlin {
             force *= limit / std::sqrt(magnitude2);
             xi = -force / kt;
         }
+        history.displacement = xi;
         return force;
     }
 };

@@ -55,7 +55,10 @@ struct MindlinRescaled {
     [[gnu::always_inline]] Vec3 evaluate(const ContactGeometry& g, double normalForce, History& history,
                                          double dt) const
     {
-        Vec3& force = history.force;
+        // On a local copy, stored back once: through a reference into the history the compiler
+        // must assume that the writes to the particles' forces may alias it, and spilled F_t to
+        // the stack, whose wider reload missed store forwarding (perf: 12% of a frictional step).
+        Vec3 force = history.force;
         turnIntoTangentPlane(force, g.normal);
         // a/a_prev when unloading, exactly 1 otherwise (and for a new contact, a_prev = 0), without
         // a branch: in a sheared packing about half the contacts unload at each step, and the
@@ -70,6 +73,7 @@ struct MindlinRescaled {
         const double limit = params.friction * normalForce;
         const double magnitude2 = force.squaredNorm();
         if (magnitude2 > limit * limit) force *= limit / std::sqrt(magnitude2); // slip on the cone
+        history.force = force;
         return force;
     }
 };
