@@ -46,9 +46,8 @@ void Box::scale(double factor)
     offset_ *= factor;
 }
 
-void Box::wrap(Vec3& r, Vec3i& image) const
+void Box::wrapOutside(Vec3& r, Vec3i& image) const
 {
-    if ((r.array() >= 0.0).all() && (r.array() < length_.array()).all()) return; // nearly always
     // y first: crossing the top (bottom) face moves the particle into the image cell below
     // (above), which is displaced by −offset (+offset) along x.
     const double ny = std::floor(r.y() * inverseLength_.y());

@@ -104,9 +104,17 @@ public:
     /// Wraps r into [0, L) in every axis. Crossing a y face shifts x by the offset. Peculiar
     /// velocities need no correction. `image` counts the periodic images crossed (y and z exactly;
     /// x includes the offset crossings only through the subsequent x wrap).
-    void wrap(Vec3& r, Vec3i& image) const;
+    /// Inline for the common case, a particle still inside (a call per particle per step was 5%
+    /// of a frictionless step).
+    void wrap(Vec3& r, Vec3i& image) const
+    {
+        if ((r.array() >= 0.0).all() && (r.array() < length_.array()).all()) return; // nearly always
+        wrapOutside(r, image);
+    }
 
 private:
+    void wrapOutside(Vec3& r, Vec3i& image) const;
+
     Vec3 length_;
     Vec3 halfLength_;
     Vec3 inverseLength_;

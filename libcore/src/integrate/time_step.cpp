@@ -7,6 +7,29 @@
 
 namespace core::integrate {
 
+namespace {
+
+/// True when every entry is finite. x·0 is ±0 for a finite x and NaN for an infinity or a NaN, so
+/// the sum of x·0 is non-finite exactly when some entry is, and never overflows. Eight independent
+/// lanes let the additions overlap: Eigen's sum() (not vectorised here) is one chain of dependent
+/// additions, and three of them were 9% of a frictionless step.
+bool allFinite(const Eigen::Matrix3Xd& m)
+{
+    constexpr Index kLanes = 8;
+    const double* x = m.data();
+    const Index n = m.size();
+    double lane[kLanes] = {};
+    Index i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+        for (Index k = 0; k < kLanes; ++k) lane[k] += x[i + k] * 0.0;
+    for (; i < n; ++i) lane[0] += x[i] * 0.0;
+    double total = 0.0;
+    for (const double l : lane) total += l;
+    return total == 0.0;
+}
+
+} // namespace
+
 double chooseTimeStep(const contact::Material& material, const ParticleSystem& particles,
                       double referenceOverlap)
 {
@@ -29,9 +52,8 @@ double collectiveOmegaDt(const contact::ContactSummary& summary, double dt)
 void StabilityMonitor::check(const contact::ContactSummary& summary, const ParticleSystem& particles,
                              double dt, Index step) const
 {
-    // A NaN or infinity anywhere makes these sums non-finite: one vectorised pass instead of a
-    // test per element; the particle is looked up only when something is wrong.
-    if (!std::isfinite(particles.velocity.sum() + particles.position.sum() + particles.force.sum())) {
+    // One fast pass over the state; the particle is looked up only when something is wrong.
+    if (!(allFinite(particles.velocity) && allFinite(particles.position) && allFinite(particles.force))) {
         for (Index p = 0; p < particles.size(); ++p) {
             if (!particles.velocity.col(p).allFinite() || !particles.position.col(p).allFinite() ||
                 !particles.force.col(p).allFinite()) {
