@@ -17,3 +17,8 @@ if(GRANTHERM_BUILD_BENCHMARKS)
   target_compile_definitions(kernels PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   grantherm_set_warnings(kernels)
 endif()
+
+# scaling: cost per particle-step for N = 10³, 10⁴, 10⁵ (the frictional anchor packing tiled).
+add_executable(scaling scaling.cpp)
+target_link_libraries(scaling PRIVATE grantherm::core)
+grantherm_set_warnings(scaling)

@@ -4,8 +4,12 @@
 
 #include "core/random/random_stream.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
+#include <numeric>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 namespace core::prepare {
@@ -95,6 +99,17 @@ Insertion insertRandomly(const PackingSpec& spec, double density)
         }
     }
     return out;
+}
+
+std::vector<Index> flowRowOrder(const Eigen::Matrix3Xd& position, double slab)
+{
+    std::vector<Index> order(static_cast<std::size_t>(position.cols()));
+    std::iota(order.begin(), order.end(), Index{0});
+    const auto key = [&](Index p) {
+        return std::tuple{std::floor(position(2, p) / slab), std::floor(position(1, p) / slab), position(0, p), p};
+    };
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) { return key(a) < key(b); });
+    return order;
 }
 
 } // namespace core::prepare

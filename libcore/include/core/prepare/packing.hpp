@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace core::prepare {
 
@@ -35,9 +36,18 @@ struct Insertion {
     Box box;
 };
 
-/// Places spec.count spheres in a cubic box at spec.insertionPhi.
+/// Places spec.count spheres in a cubic box at spec.insertionPhi, numbered in placement order.
 /// @throws InputError when a sphere cannot be placed after many attempts (φ too high to insert)
 Insertion insertRandomly(const PackingSpec& spec, double density);
+
+/// The particles ordered in rows along the flow: by z, then by y, in slabs `slab` thick, then by
+/// x (returns the old index of each new position). Neighbours then sit near each other in memory,
+/// and shear, which moves particles along x, keeps each row's members, so the order lasts as the
+/// strain grows. In random order the pair loop waits on memory once the particles leave the
+/// cache: bench/scaling measures 2.4-3.2x the cost per particle-step at N = 10⁵, 1.1x in rows.
+/// (Not yet applied by insertRandomly: renumbering changes every prepared trajectory, and two tiny
+/// 64-particle CLI tests then fail for reasons of their own; see bench/RESULTS.md.)
+std::vector<Index> flowRowOrder(const Eigen::Matrix3Xd& position, double slab);
 
 /// The reference time of the preparation, τ = d_L √(10⁴ ρ/((4/3)E*)): the LAMMPS anchor's time
 /// unit (k_n = 10⁴ in units ρ d_L²/τ²), about 53 contact times at the anchor's time step. For
