@@ -35,6 +35,7 @@ add_executable(unit_tests
   unit/metropolis_test.cpp
   unit/error_scaling_test.cpp
   unit/mindlin_rescaled_test.cpp
+  unit/stability_monitor_test.cpp
   unit/self_scattering_test.cpp
   unit/checkpoint_test.cpp
   unit/compare_inputs_test.cpp
