@@ -229,13 +229,9 @@ private:
     core::SimulationState prepare(core::Simulation<PreparationLaw>& sim, core::prepare::PreparationCursor cursor)
     {
         using namespace core;
-        const auto checkpoint = [&](const prepare::PreparationCursor& c) {
-            const auto now = std::chrono::steady_clock::now();
-            if (std::chrono::duration<double>(now - lastCheckpoint_).count() < config_.checkpointInterval) return;
-            writer_->flush(); // the output file as it stands, to be reopened on resume
-            io::writeCheckpointFile(checkpointPath(), sim.state(), prepare::countersOf(c));
-            lastCheckpoint_ = std::chrono::steady_clock::now();
-        };
+        // (Flushed first: the output file as it stands, to be reopened on resume.)
+        const auto checkpoint = prepare::periodicCheckpoint(sim, checkpointPath(), config_.checkpointInterval,
+                                                            lastCheckpoint_, [&] { writer_->flush(); });
         const auto report = [&](const char* stage, double f) { progress_(stage, f); };
         const prepare::PackingState state = prepare::compress(sim, config_.material, preparationTimeUnit(), config_.phi,
                                                               config_.protocol, report, &cursor, checkpoint);

@@ -214,13 +214,9 @@ private:
     {
         using namespace core;
         const auto report = [&](const char* stage, double f) { progress_(stage, f); };
-        const auto checkpoint = [&](const prepare::PreparationCursor& c) {
-            const auto now = std::chrono::steady_clock::now();
-            if (std::chrono::duration<double>(now - lastCheckpoint_).count() < config_.checkpointInterval) return;
-            writer_->flush(); // the output file as it stands, to be reopened on resume
-            io::writeCheckpointFile(checkpointPath(), sim.state(), prepare::countersOf(c));
-            lastCheckpoint_ = std::chrono::steady_clock::now();
-        };
+        // (Flushed first: the output file as it stands, to be reopened on resume.)
+        const auto checkpoint = prepare::periodicCheckpoint(sim, checkpointPath(), config_.checkpointInterval,
+                                                            lastCheckpoint_, [&] { writer_->flush(); });
         const double compressTo = std::max(config_.phi, config_.expandFrom);
         prepare::PackingState state;
         if (cursor.phase == prepare::PreparationCursor::kCompress)

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
-/// A preparation cursor as checkpoint counters and back: a checkpoint taken during a preparation
-/// (stage 0) holds the simulation state and these numbers, which together continue it
-/// bit-identically. Shared by every program that prepares its own packing.
+/// Checkpoints of a preparation: the cursor as checkpoint counters and back (a checkpoint taken
+/// during a preparation, stage 0, holds the simulation state and these numbers, which together
+/// continue it bit-identically), and the periodic checkpoint callback. Shared by every program
+/// that prepares its own packing.
 #pragma once
 
+#include "core/io/checkpoint.hpp"
 #include "core/prepare/packing.hpp"
 
+#include <chrono>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -57,6 +61,22 @@ inline PreparationCursor cursorOf(const std::map<std::string, double>& m)
     p.converged = m.at("previous_converged") != 0.0;
     p.time = m.at("previous_time");
     return c;
+}
+
+/// The checkpoint callback of a preparation: at most one checkpoint file every `interval` seconds
+/// of wall time since `last` (which it updates; a program keeps one clock for all its stages),
+/// each written after `flushOutput()` so that the output file can be reopened on resume.
+template <class Law>
+PreparationCheckpoint periodicCheckpoint(const Simulation<Law>& sim, std::string path, double interval,
+                                         std::chrono::steady_clock::time_point& last,
+                                         std::function<void()> flushOutput)
+{
+    return [&sim, path = std::move(path), interval, &last, flush = std::move(flushOutput)](const PreparationCursor& c) {
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < interval) return;
+        flush();
+        io::writeCheckpointFile(path, sim.state(), countersOf(c));
+        last = std::chrono::steady_clock::now();
+    };
 }
 
 } // namespace core::prepare
