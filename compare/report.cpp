@@ -638,6 +638,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
 {
     // What each leaf contributes, as gnuplot text.
     const std::string leafLabel = c.shear.front().energyName == "inherent_energy" ? "E_{inherent}" : "E_{final}";
+    std::size_t errorPoints[2] = {0, 0}; // plottable points of T_eff and X_E in error_vs_time.dat
     {
         std::ofstream h = openOut(dir + "/energy_distribution.dat");
         h << "# E_centre[J] density[J^-1] density_err[J^-1] bin_width[J]\n";
@@ -661,13 +662,20 @@ void writeFigures(const Comparison& c, const std::string& dir)
             }
         std::ofstream ev = openOut(dir + "/error_vs_time.dat");
         ev << "# block 0: T_eff prefixes (shear_md): time[s] T_eff_err/T_eff; block 1: X_E prefixes: time[s] X_E_err/X_E\n";
+        // Only points a log-log plot can show: a short run's T_eff or X_E may be negative or its
+        // error undefined, and gnuplot stops on a plot whose every point is undefined.
+        const auto point = [&](double time, double error, double value, std::size_t& count) {
+            const double relative = std::abs(error / value);
+            if (!(std::isfinite(time) && time > 0.0 && std::isfinite(relative) && relative > 0.0)) return;
+            ev << time << " " << relative << "\n";
+            ++count;
+        };
         const ShearInput& first = c.shear.front();
         for (std::size_t i = 0; i < first.prefixTime.size() && i < first.prefixEffectiveTemperatureError.size(); ++i)
-            ev << first.prefixTime[i] << " " << first.prefixEffectiveTemperatureError[i] / first.effectiveTemperature << "\n";
+            point(first.prefixTime[i], first.prefixEffectiveTemperatureError[i], first.effectiveTemperature, errorPoints[0]);
         ev << "\n\n";
         for (const PrefixError& e : c.compactivityErrorVsTime)
-            if (std::isfinite(e.standardError) && std::isfinite(e.time) && e.time > 0.0)
-                ev << e.time << " " << e.standardError / c.compactivity.value << "\n";
+            point(e.time, e.standardError, c.compactivity.value, errorPoints[1]);
         ev << "\n\n";
         std::ofstream p = openOut(dir + "/energy_curve.dat");
         p << "# T_star[J] E_final_mean[J] E_final_err[J] seeds\n";
@@ -682,6 +690,14 @@ void writeFigures(const Comparison& c, const std::string& dir)
                              std::pow(curve.maxTemperature() / curve.minTemperature(), static_cast<double>(i) / 200.0);
             f << t << " " << curve(t) << "\n";
         }
+    }
+    // The error figure plots the series that have points, or an empty frame that says so.
+    std::string errorPlot = "set xrange [1e-9:1]; set yrange [1e-3:1]; plot NaN t \"no finite relative error yet (run too short)\"";
+    if (errorPoints[0] + errorPoints[1] > 0) {
+        errorPlot = "plot ";
+        if (errorPoints[0] > 0) errorPlot += "\"error_vs_time.dat\" index 0 u 1:2 w lp pt 7 t \"T_{eff}\"";
+        if (errorPoints[0] > 0 && errorPoints[1] > 0) errorPlot += ", ";
+        if (errorPoints[1] > 0) errorPlot += "\"error_vs_time.dat\" index 1 u 1:2 w lp pt 5 t \"X_E\"";
     }
     // One gnuplot script, run once per terminal: the same figures as PNG and SVG.
     std::ofstream g = openOut(dir + "/figures.gp");
@@ -752,7 +768,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  set multiplot layout 1,2 title \"Annealing paths and the shear energy distribution\"\n"
       << "  set size 0.7,1; set origin 0,0; set logscale x; set xrange [*:*] reverse; set format x \"%.0e\"\n"
       << "  set xlabel \"T_{aux} [J]\"; set ylabel \"E [J]\"; set format y \"%.4g\"; set yrange [Plo:Phi]\n"
-      << "  if (NP > 0) { plot for [i=0:NP-1] \"anneal_paths.dat\" index i u 1:2 w l notitle } else { plot NaN notitle }\n"
+      << "  if (NP > 0) { plot for [i=0:NP-1] \"anneal_paths.dat\" index i u 1:2 w l notitle } else { set xrange [1:1e-12]; plot NaN notitle }\n"
       << "  set size 0.3,1; set origin 0.7,0; unset logscale x; set xrange [*:*] noreverse; set format x \"\"\n"
       << "  set xlabel \"p(E), linear\"; set ylabel \"\"; set format y \"\"\n"
       << "  plot \"energy_distribution.dat\" u ($2/2):1:(0):2:($1-$4/2):($1+$4/2) w boxxyerror lc rgb \"#3060c0\" t \"shear\"\n"
@@ -761,7 +777,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  set title \"Relative error against simulated run time (a slope of -1/2 once statistical)\"\n"
       << "  set logscale xy; set xrange [*:*] noreverse; set format x \"%.0e\"; set format y \"%.2g\"\n"
       << "  set xlabel \"shear run time [s]\"; set ylabel \"relative standard error\"; set key top right\n"
-      << "  plot \"error_vs_time.dat\" index 0 u 1:2 w lp pt 7 t \"T_{eff}\", \"\" index 1 u 1:2 w lp pt 5 t \"X_E\"\n"
+      << "  " << errorPlot << "\n"
       << "  unset logscale; set format x \"%g\"\n"
       << "  unset multiplot; set size 1,1; set origin 0,0; set bmargin; set tmargin; set yrange [*:*]; set format y \"%g\"\n"
       << "}\n";

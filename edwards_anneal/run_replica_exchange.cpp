@@ -303,7 +303,7 @@ private:
         const Index overlapStep = config_.steps / 10;
         for (Index s = exchange_->stepCount() + 1; s <= config_.steps; ++s) {
             exchange_->step();
-            if (s == overlapStep) requireOverlap(s);
+            if (s >= overlapStep) requireOverlap(s);
             if (s % config_.sampleEvery != 0) continue;
             record(s);
             if (s % config_.quenchEvery == 0) quench(s);
@@ -314,17 +314,21 @@ private:
         }
     }
 
-    /// A ladder without overlap samples nothing across its gap: stop, naming the pair.
+    /// A ladder without overlap samples nothing across its gap: stop, naming the pair. Judged from
+    /// the first tenth of the run on, and only on a pair with kOverlapAttempts attempts or more: 0 of
+    /// 20 bounds its acceptance below 14% at 95% confidence (1 − 0.05^(1/20)), while a single
+    /// rejected attempt says nothing (a short run's pair may see one attempt by then).
     void requireOverlap(Index step) const
     {
+        constexpr Index kOverlapAttempts = 20;
         const ExchangeLadder& l = exchange_->ladder();
         for (Index k = 0; k + 1 < l.size(); ++k) {
-            if (l.accepts(k) > 0) continue;
+            if (l.accepts(k) > 0 || l.attempts(k) < kOverlapAttempts) continue;
             std::ostringstream msg;
             msg << "ladder.temperatures: no overlap between rungs " << k + 1 << " and " << k + 2 << " (T = "
                 << l.temperature(k) / energyUnit_ << " and " << l.temperature(k + 1) / energyUnit_ << " in units of "
                 << config_.temperatureUnit << "): 0 of " << l.attempts(k) << " swaps accepted after " << step
-                << " steps (the first tenth of run.steps); add temperatures between them";
+                << " steps (acceptance below 14% at 95% confidence); add temperatures between them";
             throw core::InputError(msg.str());
         }
     }

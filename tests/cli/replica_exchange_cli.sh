@@ -60,7 +60,7 @@ check no-prepared "holds no prepared packing" --packing.from tiny_not_prepared.h
 check bad-key "unrecognised" "${base[@]}" --ladder.wrong 1
 check resume-without-checkpoint "no checkpoint" "${base[@]}" --resume
 check bad-dir "does not exist" --packing.from prep.h5 --out nodir/out.h5
-# No overlap: T = 1 and 1000 E/N never swap; the run stops after the first tenth naming the pair.
+# No overlap: T = 1 and 1000 E/N never swap; once the pair has 20 attempts (from the first tenth on) the run stops naming it.
 check no-overlap "no overlap between rungs 2 and 3" "${base[@]}" --ladder.temperatures "1 1.02 1000" --measure.quench-every 1000
 [ -f out.h5.checkpoint.h5 ] && { failed=$((failed + 1)); echo "FAIL no-overlap: left a checkpoint"; }
 echo "bad inputs: $passed passed, $failed failed"

@@ -98,6 +98,21 @@ Insertion insertRandomly(const PackingSpec& spec, double density)
             throw InputError(msg.str());
         }
     }
+    // Number the spheres in rows along the flow, so that neighbours sit near each other in memory
+    // from the first step on (bench/scaling: 3.1x the cost per particle-step at N = 10^5 in
+    // placement order, 1.13x in rows).
+    const std::vector<Index> order = flowRowOrder(out.particles.position, 2.0 * spec.largeRadius);
+    Eigen::VectorXd rowRadius(n);
+    Eigen::VectorXi rowSpecies(n);
+    Eigen::Matrix3Xd rowPosition(3, n);
+    for (Index p = 0; p < n; ++p) {
+        const Index old = order[static_cast<std::size_t>(p)];
+        rowRadius[p] = radius[old];
+        rowSpecies[p] = species[old];
+        rowPosition.col(p) = out.particles.position.col(old);
+    }
+    out.particles.setSpheres(rowRadius, rowSpecies, density);
+    out.particles.position = rowPosition;
     return out;
 }
 

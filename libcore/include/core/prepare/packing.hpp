@@ -36,7 +36,8 @@ struct Insertion {
     Box box;
 };
 
-/// Places spec.count spheres in a cubic box at spec.insertionPhi, numbered in placement order.
+/// Places spec.count spheres in a cubic box at spec.insertionPhi, numbered in rows along the flow
+/// (flowRowOrder).
 /// @throws InputError when a sphere cannot be placed after many attempts (φ too high to insert)
 Insertion insertRandomly(const PackingSpec& spec, double density);
 
@@ -45,8 +46,6 @@ Insertion insertRandomly(const PackingSpec& spec, double density);
 /// and shear, which moves particles along x, keeps each row's members, so the order lasts as the
 /// strain grows. In random order the pair loop waits on memory once the particles leave the
 /// cache: bench/scaling measures 2.4-3.2x the cost per particle-step at N = 10⁵, 1.1x in rows.
-/// (Not yet applied by insertRandomly: renumbering changes every prepared trajectory, and two tiny
-/// 64-particle CLI tests then fail for reasons of their own; see bench/RESULTS.md.)
 std::vector<Index> flowRowOrder(const Eigen::Matrix3Xd& position, double slab);
 
 /// The reference time of the preparation, τ = d_L √(10⁴ ρ/((4/3)E*)): the LAMMPS anchor's time
