@@ -96,9 +96,10 @@ struct Row {
     Index builds;
     double buildShare;
     double bytesPerParticle;
+    double twoThreadSpeedup = 0.0; ///< one-thread over two-thread time (rows order only; 0: not measured)
 };
 
-Row measure(const core::io::LammpsData& data, const char* order, long steps, double tau, double length)
+Row measure(const core::io::LammpsData& data, const char* order, long steps, double tau, double length, int threads = 1)
 {
     const core::contact::Material m;
     const core::contact::Hertz normal{{m.effectiveModulus(), 0.21}};
@@ -106,6 +107,7 @@ Row measure(const core::io::LammpsData& data, const char* order, long steps, dou
     const double before = heapBytes();
     core::Simulation<Law> sim(data.particles, data.box, law, 0.1 * length, 1e-3 * tau);
     sim.setShearRate(1e-3 / tau);
+    sim.setThreads(threads);
     sim.run(50); // warm-up: first build, caches, pages
     const double bytes = heapBytes() - before;
     const Index buildsBefore = sim.neighbors().builds();
@@ -143,15 +145,24 @@ int main(int argc, char** argv)
         const auto one = core::io::readLammpsData(argv[1], units, 1e-3 / units.time);
         std::vector<Row> rows;
         for (const auto& [nx, nz] : {std::pair{1, 1}, std::pair{10, 1}, std::pair{10, 10}})
-            for (const Order how : {Order::kTiles, Order::kRandom, Order::kSorted})
-                rows.push_back(measure(tiled(one, nx, nz, how), nameOf(how), steps, units.time, units.length));
+            for (const Order how : {Order::kTiles, Order::kRandom, Order::kSorted}) {
+                const auto data = tiled(one, nx, nz, how);
+                rows.push_back(measure(data, nameOf(how), steps, units.time, units.length));
+                if (how == Order::kSorted)
+                    rows.back().twoThreadSpeedup =
+                        rows.back().nsPerParticleStep /
+                        measure(data, nameOf(how), steps, units.time, units.length, 2).nsPerParticleStep;
+            }
         const double reference = rows[1].nsPerParticleStep; // N = 10³, random order
-        std::printf("| N | particle order | ns/(particle step) | vs N = 1000 (random) | neighbour builds | build share | heap bytes/particle |\n");
-        std::printf("|---|---|---|---|---|---|---|\n");
-        for (const Row& r : rows)
-            std::printf("| %ld | %s | %.1f | %.2fx | %ld | %.1f%% | %.0f |\n", static_cast<long>(r.n), r.order,
+        std::printf("| N | particle order | ns/(particle step) | vs N = 1000 (random) | neighbour builds | build share | heap bytes/particle | two threads: speed-up |\n");
+        std::printf("|---|---|---|---|---|---|---|---|\n");
+        for (const Row& r : rows) {
+            char speedup[32] = "-";
+            if (r.twoThreadSpeedup > 0.0) std::snprintf(speedup, sizeof speedup, "%.2fx", r.twoThreadSpeedup);
+            std::printf("| %ld | %s | %.1f | %.2fx | %ld | %.1f%% | %.0f | %s |\n", static_cast<long>(r.n), r.order,
                         r.nsPerParticleStep, r.nsPerParticleStep / reference, static_cast<long>(r.builds),
-                        100.0 * r.buildShare, r.bytesPerParticle);
+                        100.0 * r.buildShare, r.bytesPerParticle, speedup);
+        }
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "scaling: " << e.what() << "\n";

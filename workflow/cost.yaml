@@ -3,9 +3,10 @@
 # 2 shared cores (README "workflow", "Resource requests").
 cost:
   # shear MD per particle and step of the main run (replicas are counted as extra strain below):
-  # measured in the default study with both cores busy, N = 1000: frictional 354-360 ns,
-  # frictionless 168-205 ns (bench/measurement_cost on quieter cores: 168 and 96-113 ns)
-  ns_per_particle_step: {frictionless: 200, frictional: 360}
+  # measured with both cores busy (two shear_md runs side by side, N = 1000, phi = 0.6623, probe
+  # force on, after the pair loop's inlining): frictional 132-178 ns, frictionless 57-82 ns (this
+  # machine's timings are bimodal from run to run); the upper ends, rounded up
+  ns_per_particle_step: {frictionless: 90, frictional: 180}
   # steps per unit strain at I = 1 (steps per strain = this / I), from 1/(rate dt) of 64-sphere
   # packings sheared at I = 1e-2 (unjammed frictionless states: rate from reference_pressure,
   # an upper estimate); 306 for frictional 0.6623 agrees with the README's 3.1e5 at I = 1e-3
