@@ -218,6 +218,8 @@ private:
         const auto checkpoint = prepare::periodicCheckpoint(sim, checkpointPath(), config_.checkpointInterval,
                                                             lastCheckpoint_, [&] { writer_->flush(); });
         const double compressTo = std::max(config_.phi, config_.expandFrom);
+        // The preparation's own μ (prepare.friction); the shear's is switched on at the end.
+        sim.setLaw(preparationLaw());
         prepare::PackingState state;
         if (cursor.phase == prepare::PreparationCursor::kCompress)
             state = prepare::compress(sim, config_.material, tau_, compressTo, config_.protocol, report, &cursor, checkpoint);
@@ -232,7 +234,18 @@ private:
         }
         progress_.done();
         printState("prepared", state, config_.material.effectiveModulus());
+        sim.setLaw(law_);
         writePacking(sim, state);
+    }
+
+    /// The law with the Coulomb coefficient of the preparation. At μ = 0 the cone has no room, so
+    /// every tangential force is cut to zero: the packing is made frictionless (Vinutha & Sastry,
+    /// Nat. Phys. 12, 578 (2016), whose frictionless packings then jam under frictional shear).
+    Law preparationLaw() const
+    {
+        Law law = law_;
+        if constexpr (Law::hasHistory) law.tangential.params.friction = preparationFriction(config_);
+        return law;
     }
 
     void writePacking(core::Simulation<Law>& sim, const core::prepare::PackingState& s)

@@ -45,6 +45,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"prepare.max-relaxation-time", "tau", ">= prepare.min-relaxation-time"},
         {"prepare.min-relaxation-time", "tau", ">= 0"},
         {"prepare.expansion-step", "", "0 < dphi <= 0.05"},
+        {"prepare.friction", "", "contact (contact.friction throughout) or a number 0 <= mu <= contact.friction"},
         {"shear.inertial-number", "", ">= 0; sets the rate when shear.rate = 0 (0 with shear.rate = 0: no shear)"},
         {"shear.rate", "1/s", ">= 0 (0: from the inertial number)"},
         {"shear.strain", "", "> 0, or 0 with shear.duration > 0"},
@@ -79,6 +80,13 @@ const std::vector<core::run::KeySpec>& keyTable()
 const core::run::KeySpec& keyOf(const std::string& name) { return core::run::keyOf(keyTable(), name); }
 
 std::string helpText(const char* name, const char* what) { return core::run::helpText(keyTable(), name, what); }
+
+std::string shortNumber(double x)
+{
+    std::ostringstream out;
+    out << x;
+    return out.str();
+}
 
 void require(bool ok, const char* key, double value) { core::requireInRange(ok, key, value, keyOf(key).allowed); }
 
@@ -116,6 +124,9 @@ po::options_description describe(ShearMdConfig& c)
     key("prepare.max-relaxation-time", &c.protocol.maxRelaxationTime, "longest relaxation");
     key("prepare.min-relaxation-time", &c.protocol.minRelaxationTime, "shortest relaxation");
     key("prepare.expansion-step", &c.protocol.expansionStep, "phi decrement per expansion step");
+    key("prepare.friction", &c.preparationFrictionKey,
+        "Coulomb mu while the packing is made; the shear uses contact.friction. 0 compresses frictionless and "
+        "switches friction on at the target phi, so frictional states below frictional jamming exist");
     key("shear.inertial-number", &c.inertialNumber, "inertial number I = rate d_L sqrt(rho/P)");
     key("shear.rate", &c.shearRate, "shear rate");
     key("shear.strain", &c.strain, "strain to shear");
@@ -160,6 +171,22 @@ ShearMdConfig parse(int argc, const char* const argv[])
     return config;
 }
 
+double preparationFriction(const ShearMdConfig& c)
+{
+    if (c.preparationFrictionKey == "contact") return c.material.friction;
+    std::size_t used = 0;
+    double mu = std::numeric_limits<double>::quiet_NaN();
+    try {
+        mu = std::stod(c.preparationFrictionKey, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != c.preparationFrictionKey.size() || !(mu >= 0.0 && mu <= c.material.friction))
+        throw core::InputError("prepare.friction = '" + c.preparationFrictionKey + "' with contact.friction = " +
+                               shortNumber(c.material.friction) + "; allowed: " + keyOf("prepare.friction").allowed);
+    return mu;
+}
+
 void validate(const ShearMdConfig& c)
 {
     if (!c.prepareStage() && !c.shearStage())
@@ -182,6 +209,7 @@ void validate(const ShearMdConfig& c)
     if (c.tangentialSpring != "rescaled" && c.tangentialSpring != "total-displacement")
         throw core::InputError("contact.tangential-spring = '" + c.tangentialSpring + "'; allowed: " +
                                keyOf("contact.tangential-spring").allowed);
+    (void)preparationFriction(c);
     require(c.phi > c.packing.insertionPhi && c.phi <= 0.80, "packing.phi", c.phi);
     require(c.expandFrom > 0.0 && c.expandFrom <= 0.80, "packing.expand-from", c.expandFrom);
     require(c.fromLengthUnit >= 0.0 && std::isfinite(c.fromLengthUnit), "packing.from-length-unit", c.fromLengthUnit);

@@ -31,6 +31,8 @@ struct ShearMdConfig {
     core::prepare::Protocol protocol;
     double phi = 0.6623;          ///< packing.phi
     double expandFrom = 0.6428;   ///< packing.expand-from
+    /// prepare.friction: "contact" (contact.friction throughout) or μ of the preparation alone
+    std::string preparationFrictionKey = "contact";
     std::string from;             ///< packing.from: start from this prepared packing (.h5 or LAMMPS .data)
     double fromLengthUnit = 0.0;  ///< packing.from-length-unit: SI length of one LAMMPS length unit (0 = d_L)
 
@@ -82,6 +84,10 @@ ShearMdConfig parse(int argc, const char* const argv[]);
 
 /// Checks ranges that the option parser cannot; throws core::InputError naming the key.
 void validate(const ShearMdConfig& config);
+
+/// μ while the packing is made (prepare.friction; "contact" gives contact.friction).
+/// @throws core::InputError when it is not a number in [0, contact.friction]
+double preparationFriction(const ShearMdConfig& config);
 
 /// The forces of a scan key ("f1,f2,..." in N), ascending.
 /// @throws core::InputError naming `key` unless there are >= 2 finite forces > 0

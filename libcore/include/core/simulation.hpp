@@ -114,6 +114,8 @@ public:
     Box& box() { return box_; }
     const Box& box() const { return box_; }
     const Law& law() const { return law_; }
+    /// Replaces the law's constants (a preparation at another μ); the contact history is kept.
+    void setLaw(const Law& law) { law_ = law; }
     const neighbor::NeighborList& neighbors() const { return neighbors_; }
     contact::ContactStoreFor<Law>& contactStore() { return store_; }
     integrate::StabilityMonitor& monitor() { return monitor_; }

@@ -1,0 +1,61 @@
+# The paper's claims, each tested (README "What the paper claims and what we find"): the smallest
+# sweep with honest errors that fits in about 2 hours on 2 cores (workflow/scripts/core-hours).
+# Four phi across jamming, both frictions, four rates over 2.5 decades of inertial number
+# (I = 3e-4 ... 1e-1), the unperturbed run and two probe forces at each point (T_eff = D/chi),
+# N = 500. The frictional packings are made frictionless and friction is switched on for the
+# shear (prepare_friction: "0"), so the frictional states below frictional jamming exist and
+# 0.6318 can shear-jam.
+# Run: snakemake --profile workflow/profiles/local --configfile data/studies/claims.yaml
+study: claims
+results: results/claims
+build: build-ci
+seeds: ["1"]
+
+grid:
+  friction: [frictional, frictionless]
+  phi: ["0.6318", "0.6428", "0.6623", "0.7251"]
+  rate: ["3e-5", "1e-4", "1e-3", "1e-2"]   # the paper's r; I = 10 r
+  force: ["0.01", "0.03"]                 # probe forces in units of P d_L^2 (the linear range)
+  particles: 500
+  prepare_friction: "0"
+  # strain per rate: the slowest rate costs most (steps per strain ~ 1/I)
+  strain: {"3e-5": 1, "1e-4": 2, "1e-3": 4, "1e-2": 4}
+  samples: 2000
+  reference_pressure: 1.0e+7 # [Pa] sets rates and forces of unjammed (P = 0) packings
+
+scan:
+  points: [{friction: frictional, phi: "0.6623", rate: "1e-3"}, {friction: frictionless, phi: "0.7251", rate: "1e-3"}]
+  forces: ["0.003", "0.01", "0.03", "0.1"]
+  realisations: 5
+  strain: 0.5
+  samples: 1000
+
+isf:
+  points: [{friction: frictionless, phi: "0.7251", rate: "1e-3"}, {friction: frictional, phi: "0.6623", rate: "1e-3"}]
+  switch_on_force: "0.03"
+  isf_force: "0.03"
+  realisations: 10
+  strain: 2
+  samples: 1000
+
+emulsion:                    # the default study's ergodicity test (the zeroth-law and Edwards rows)
+  scene: data/scenes/emulsion_N200_phi0.66.ini
+  particles: 200
+  rate: ["1e-4"]
+  probe_force: "0.04"
+  strain: 1
+  samples: 4000
+  inherent_every: 20
+
+anneal:
+  schedules: {ladder: data/schedules/cooling_ladder.ini, shorter: data/schedules/cooling_ladder_shorter.ini}
+compare:
+  anneal: [ladder]
+  anneal_shorter: [shorter]
+  target_strain: 10
+  target_seeds: 10
+  discard: 0.2
+  bootstrap: 2000
+
+report:
+  parametric: {friction: frictionless, phi: "0.7251", rate: "1e-3", force: "0.03"}
