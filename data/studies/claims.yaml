@@ -19,7 +19,7 @@ grid:
   particles: 500
   prepare_friction: "0"
   # strain per rate: the slowest rate costs most (steps per strain ~ 1/I)
-  strain: {"3e-5": 1, "1e-4": 2, "1e-3": 4, "1e-2": 4}
+  strain: {"3e-5": 0.5, "1e-4": 1, "1e-3": 3, "1e-2": 4}
   samples: 2000
   reference_pressure: 1.0e+7 # [Pa] sets rates and forces of unjammed (P = 0) packings
 
@@ -59,3 +59,10 @@ compare:
 
 report:
   parametric: {friction: frictionless, phi: "0.7251", rate: "1e-3", force: "0.03"}
+
+# Made frictionless (prepare_friction "0"), the frictional packings at 0.6318 and 0.6428 start as
+# the frictionless ones do (unjammed or barely jammed), so their steps per strain are the
+# frictionless ones (workflow/cost.yaml), not those of the packings jammed with friction on.
+cost:
+  steps_per_strain_at_I1:
+    frictional: {"0.5999": 1000, "0.6104": 1000, "0.6318": 2467, "0.6428": 970, "0.6623": 837, "0.7251": 320}
