@@ -39,10 +39,11 @@ add_executable(unit_tests
   unit/self_scattering_test.cpp
   unit/checkpoint_test.cpp
   unit/compare_inputs_test.cpp
+  unit/claims_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 # gmock: the matchers (HasSubstr, IsEmpty) are not all header-only; a Debug build references them.
-target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib GTest::gmock GTest::gtest_main GSL::gsl HDF5::HDF5)
+target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib study_claims GTest::gmock GTest::gtest_main GSL::gsl HDF5::HDF5)
 target_compile_definitions(unit_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 grantherm_set_warnings(unit_tests)
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

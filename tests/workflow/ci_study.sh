@@ -66,6 +66,15 @@ done < <(tail -n +2 "$report/table.tsv")
 check "$checked table entries equal their HDF5 dataset or summary.json entry, $derived are means over runs${mismatch:+:$mismatch}${unsourced:+; no source:$unsourced}" \
     '[ -z "$mismatch" ] && [ -z "$unsourced" ] && [ "$((checked + derived))" -eq "$rows" ] && [ "$checked" -ge 60 ]'
 
+# The claims table: one row per claim of the paper, each with a verdict, in claims.md and first on
+# the page (before the figures).
+claims=$(grep -c '^| [^-c]' "$report/claims.md" 2> /dev/null)
+badverdict=$(grep '^| [^-c]' "$report/claims.md" 2> /dev/null | grep -vcE '\*\*(reproduced|refuted|inconclusive)')
+check "claims.md holds >= 12 claims, each with a verdict ($claims rows, $badverdict without)" \
+    '[ "${claims:-0}" -ge 12 ] && [ "$badverdict" -eq 0 ]'
+check "the page shows the claims before the figures" \
+    '[ "$(grep -n "What the paper claims" "$report/index.html" | head -1 | cut -d: -f1)" -lt "$(grep -n "<h2>Figures" "$report/index.html" | head -1 | cut -d: -f1)" ]'
+
 # Only missing or outdated outputs rerun.
 "${smk[@]}" -n > "$work/dry.log" 2>&1
 check "a second run has nothing to do" grep -q "Nothing to be done" "$work/dry.log"

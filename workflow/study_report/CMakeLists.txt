@@ -9,5 +9,10 @@ add_executable(study_report
   figures.cpp
   study_page.cpp
 )
-target_link_libraries(study_report PRIVATE grantherm::core GSL::gsl)
+# The claims table: its own library, so that the unit tests check its verdicts on made-up numbers.
+add_library(study_claims STATIC claims.cpp)
+target_include_directories(study_claims PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(study_claims PUBLIC grantherm::core GSL::gsl)
+grantherm_set_warnings(study_claims)
+target_link_libraries(study_report PRIVATE grantherm::core study_claims GSL::gsl)
 grantherm_set_warnings(study_report)

@@ -46,10 +46,13 @@ int main(int argc, char** argv)
         std::filesystem::remove_all(tmp);
         std::filesystem::create_directories(tmp);
         const auto figures = study::drawFigures(data, tmp);
-        study::writeStudyPage(data, figures, studyName, tmp, outDir);
+        const auto claims = study::evaluateClaims(data);
+        study::writeClaimsMarkdown(claims, studyName, tmp + "/claims.md");
+        study::writeStudyPage(data, claims, figures, studyName, tmp, outDir);
         std::filesystem::remove_all(outDir);
         std::filesystem::rename(tmp, outDir);
-        std::cout << "study_report: " << figures.size() << " figures, " << data.table.size() << " fitted numbers\n"
+        std::cout << "study_report: " << figures.size() << " figures, " << data.table.size() << " fitted numbers, "
+                  << claims.size() << " claims (claims.md)\n"
                   << "report: " << outDir << "/index.html (table.tsv)\n";
         return 0;
     } catch (const core::InputError& e) {

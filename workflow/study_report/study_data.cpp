@@ -67,6 +67,9 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     using Key = std::tuple<std::string, std::string, std::string>;
     struct Runs {
         std::vector<Measured> rate, diffusion, stress, large, small, all, mobility, temperature;
+        std::vector<Measured> pressure, diffusionLarge, diffusionSmall, mobilityLarge, mobilitySmall, temperatureLarge,
+            temperatureSmall;
+        double largeDiameter = 0.0;
     };
     std::map<Key, Runs> runs;
     std::vector<Key> order;
@@ -84,6 +87,10 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             r.large.push_back(f.scalar("/results/large/T_K"));
             r.small.push_back(f.scalar("/results/small/T_K"));
             r.all.push_back(f.scalar("/results/all/T_K"));
+            r.pressure.push_back(f.scalar("/results/pressure"));
+            r.diffusionLarge.push_back(f.scalar("/results/large/D_z"));
+            r.diffusionSmall.push_back(f.scalar("/results/small/D_z"));
+            r.largeDiameter = 2.0 * f.configuration("particles", "large-radius");
             addRow(s, "D_z" + label, e.friction, e.phi, e.rate, "all", r.diffusion.back());
             addRow(s, "sigma_xy" + label, e.friction, e.phi, e.rate, "all", r.stress.back());
             addRow(s, "T_K" + label, e.friction, e.phi, e.rate, "large", r.large.back());
@@ -91,6 +98,10 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         } else {
             r.mobility.push_back(f.scalar("/results/all/chi_z"));
             r.temperature.push_back(f.scalar("/results/all/T_eff"));
+            r.mobilityLarge.push_back(f.scalar("/results/large/chi_z"));
+            r.mobilitySmall.push_back(f.scalar("/results/small/chi_z"));
+            r.temperatureLarge.push_back(f.scalar("/results/large/T_eff"));
+            r.temperatureSmall.push_back(f.scalar("/results/small/T_eff"));
             addRow(s, "chi_z (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.mobility.back());
             addRow(s, "T_eff (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.temperature.back());
         }
@@ -114,6 +125,14 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         p.kineticAll = pooled(r.all);
         p.mobility = weightedMean(r.mobility);
         p.effective = weightedMean(r.temperature);
+        p.pressure = pooled(r.pressure);
+        p.diffusionLarge = pooled(r.diffusionLarge);
+        p.diffusionSmall = pooled(r.diffusionSmall);
+        p.mobilityLarge = weightedMean(r.mobilityLarge);
+        p.mobilitySmall = weightedMean(r.mobilitySmall);
+        p.effectiveLarge = weightedMean(r.temperatureLarge);
+        p.effectiveSmall = weightedMean(r.temperatureSmall);
+        p.largeDiameter = r.largeDiameter;
         if (r.rate.size() > 1) {
             addRow(s, "D_z (mean over seeds)", p.friction, p.phi, p.rate, "all", p.diffusion);
             addRow(s, "sigma_xy (mean over seeds)", p.friction, p.phi, p.rate, "all", p.stress);

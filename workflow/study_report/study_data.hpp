@@ -21,6 +21,11 @@ struct GridPoint {
     Measured kineticLarge, kineticSmall, kineticAll; ///< T_K per species [J]
     Measured mobility;                ///< chi_z (all), inverse-variance mean over the probe forces [s/kg]
     Measured effective;               ///< T_eff (all), inverse-variance mean over the probe forces [J]
+    Measured pressure;                ///< contact pressure under shear, unperturbed run [Pa]
+    Measured diffusionLarge, diffusionSmall;  ///< D_z per species, unperturbed run [m^2/s]
+    Measured mobilityLarge, mobilitySmall;    ///< chi_z per species, mean over the probe forces [s/kg]
+    Measured effectiveLarge, effectiveSmall;  ///< T_eff per species, mean over the probe forces [J]
+    double largeDiameter = 0.0;       ///< d_L of the runs [m]
 };
 
 /// flow_curves' fits of one (friction, phi).

@@ -36,8 +36,8 @@ std::string number(double x)
 
 } // namespace
 
-void writeStudyPage(const StudyData& s, const std::vector<Figure>& figures, const std::string& studyName,
-                    const std::string& dir, const std::string& finalDir)
+void writeStudyPage(const StudyData& s, const std::vector<Claim>& claims, const std::vector<Figure>& figures,
+                    const std::string& studyName, const std::string& dir, const std::string& finalDir)
 {
     std::ofstream tsv(dir + "/table.tsv");
     if (!tsv) throw core::InputError("cannot write '" + dir + "/table.tsv'");
@@ -55,7 +55,14 @@ void writeStudyPage(const StudyData& s, const std::vector<Figure>& figures, cons
          << "<p>Every figure and number below is read from the study's result files (workflow/Snakefile); "
             "rates are the paper's r (I = 10 r) and probe forces are in units of P d<sub>L</sub><sup>2</sup>. "
             "Errors are standard errors as the programs report them. The table is also <a href=\"table.tsv\">table.tsv</a>; "
-            "the figures' data and script are beside them (<code>gnuplot figures.gp</code>).</p>\n<h2>Figures</h2>\n<ul>\n";
+            "the figures' data and script are beside them (<code>gnuplot figures.gp</code>).</p>\n";
+    html << "<h2>What the paper claims and what we find</h2>\n<p>Each verdict is a test at 95% confidence, named in its row; "
+            "a number with a relative error above 50% decides nothing. Also <a href=\"claims.md\">claims.md</a>.</p>\n<table>\n"
+            "<tr><th>claim</th><th>paper</th><th>ours</th><th>runs</th><th>verdict</th><th>statistic</th></tr>\n";
+    for (const Claim& c : claims)
+        html << "<tr><td>" << escape(c.claim) << "</td><td>" << escape(c.paper) << "</td><td>" << escape(c.ours) << "</td><td>"
+             << escape(c.runs) << "</td><td><b>" << escape(c.verdict) << "</b></td><td>" << escape(c.statistic) << "</td></tr>\n";
+    html << "</table>\n<h2>Figures</h2>\n<ul>\n";
     for (const Figure& f : figures) html << "<li><a href=\"#" << f.name << "\">" << f.name << "</a></li>\n";
     html << "</ul>\n";
     for (const Figure& f : figures)
