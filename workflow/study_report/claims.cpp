@@ -137,6 +137,23 @@ Claim missing(const std::string& claim, const std::string& paper, const std::str
     return {claim, paper, "—", what, "inconclusive", "not in this study"};
 }
 
+/// How far the T_eff errors of one (friction, φ) are from 15%: their range, and the factor in run
+/// length that the largest needs at error ∝ t^(−1/2).
+std::string runLengthNeeded(const StudyData& s, const std::string& friction, const std::string& phi)
+{
+    double lo = INFINITY, hi = 0.0;
+    for (const GridPoint& p : s.grid) {
+        if (p.friction != friction || p.phi != phi || !std::isfinite(p.effective.error)) continue;
+        const double r = p.effective.error / std::abs(p.effective.value);
+        lo = std::min(lo, r);
+        hi = std::max(hi, r);
+    }
+    if (!(hi > 0.0) || !std::isfinite(hi)) return "";
+    const double factor = std::max(1.0, (hi / 0.15) * (hi / 0.15));
+    return " (relative errors " + number(lo, 2) + "-" + number(hi, 2) + "; 15% at every rate needs about " + number(factor, 2) +
+           "x the run length, error ∝ t^-1/2)";
+}
+
 /// T_eff independent of γ̇: the slope of ln T_eff against ln γ̇ is 0.
 void rateIndependence(const StudyData& s, std::vector<Claim>& out)
 {
@@ -152,7 +169,7 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
             const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return p.effective; }, rates);
             Claim c{claim, paper, "", friction + " φ = " + phi + (rates.empty() ? "" : " (" + rates + ")"), "", ""};
             if (slope.points < 3) {
-                c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates";
+                c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates" + runLengthNeeded(s, friction, phi);
                 c.verdict = "inconclusive";
                 c.statistic = "a slope needs T_eff with relative error below 50% at 3 rates or more";
             } else {
