@@ -58,6 +58,17 @@ double parseNumber(const std::string& key, const std::string& text)
 
 } // namespace
 
+/// The caveat the report's first line carries, for the terminal's verdict line: the same words.
+std::string convergenceCaveat(const compare::ConvergenceAssessment* convergence)
+{
+    if (!convergence) return "; convergence in annealing length not checked (neither --anneal-shorter nor --anneal-heating)";
+    if (convergence->verdict.outcome == compare::ConvergenceOutcome::NotConverged)
+        return "; but E(T*) is NOT converged (" + convergence->verdict.reason + "), so this is the verdict of this protocol at this length";
+    if (convergence->verdict.outcome == compare::ConvergenceOutcome::NotEstablished)
+        return "; convergence of E(T*) not established (" + convergence->verdict.reason + ")";
+    return "; E(T*) converged";
+}
+
 int main(int argc, char** argv)
 {
     namespace fs = std::filesystem;
@@ -176,10 +187,7 @@ int main(int argc, char** argv)
                   << "verdict: " << c.verdict.outcome << " at " << 100.0 * c.verdict.confidence << "% confidence (compared on "
                   << compare::nameOf(settings.energy) << " energies; the shear energy lies " << c.shearEnergyPosition
                   << " the ladder's range)"
-                  << (convergence && convergence->verdict.outcome == compare::ConvergenceOutcome::NotConverged
-                          ? "; but E(T*) is NOT converged, so this is the verdict of this protocol at this length"
-                          : "")
-                  << "\n";
+                  << convergenceCaveat(convergence ? &*convergence : nullptr) << "\n";
         if (control)
             std::cout << "control on " << compare::nameOf(other.energy) << " energies: X_E = " << control->compactivity.value << " +- "
                       << control->compactivity.standardError << " J, X_E/T_eff = " << control->ratio.value << " +- "

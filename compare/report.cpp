@@ -501,6 +501,8 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
                   << "; see below): the verdict is that of this protocol at this length.";
             else
                 v << " Convergence of " << leafEnergy << "(T*): " << nameOf(cv.outcome) << " (" << cv.reason << "; see below).";
+        } else {
+            v << " Convergence in annealing length not checked (neither --anneal-shorter nor --anneal-heating).";
         }
         r << paragraph(v.str());
     }

@@ -75,6 +75,12 @@ awk -v a="$inherent" -v b="$elastic" 'BEGIN { exit !(a > 0 && a <= b) }' \
 "$compare" --shear shear.h5 --anneal anneal.h5 --anneal-shorter anneal.h5 --target-strain 1 --target-seeds 8 \
     --out report3 --blocks 4 --bootstrap 200 > compare3.log 2> compare3.err || fail "compare with the checks failed: $(cat compare3.err)"
 grep -q 'Convergence in annealing length' report3/report.md || fail "no convergence section"
+# The terminal's verdict line carries the caveat of the report's first line.
+grep '^verdict:' compare3.log | grep -q 'convergence of E(T\*) not established' \
+    || fail "the terminal verdict lacks the report's caveat: $(grep '^verdict:' compare3.log)"
+grep -q 'Convergence of E_final(T\*): not established' report3/report.md || fail "the report's verdict lacks the caveat"
+grep '^verdict:' compare.log | grep -q 'not checked' || fail "without --anneal-shorter the terminal verdict does not say convergence is unchecked"
+grep -q 'Convergence in annealing length not checked' report/report.md || fail "without --anneal-shorter the report does not say so"
 # The same ladder as its own shorter twin: every shift is 0, so it agrees at every T* with p = 1; but
 # it is not 4x cheaper and there is no heating ladder, so convergence is not established.
 grep -q '"cheaper": {"max_abs_z": 0, "max_abs_z_p": 1, "sum_z": 0, "sum_z_p": 1, "p_value": 1, "global_pass": true, "all_within": true' \
