@@ -41,6 +41,8 @@ constexpr const char* kUsage =
     "  --confidence P     confidence of the verdict (0.95)\n"
     "  --bootstrap N      bootstrap replicas (2000)\n"
     "  --seed N           bootstrap seed (1)\n"
+    "  --help, -h         print this help\n"
+    "  --version          print the code version (as written into every output file)\n"
     "exit codes: 0 done, 2 bad input (nothing written)\n";
 
 double parseNumber(const std::string& key, const std::string& text)
@@ -83,6 +85,10 @@ int main(int argc, char** argv)
             const std::string key = argv[i];
             if (key == "--help" || key == "-h") {
                 std::cout << kUsage;
+                return 0;
+            }
+            if (key == "--version") {
+                std::cout << "compare " << core::codeVersion() << "\n";
                 return 0;
             }
             if (i + 1 >= argc) throw core::InputError(key + " needs a value (or is unknown); see compare --help");

@@ -55,7 +55,7 @@ po::options_description describe(AnnealConfig& c)
 {
     po::options_description d("edwards_anneal options: every key is also a scene-file key ([section] key = value);\nthe command line wins over the scene");
     const auto key = [&](const char* name, auto* target, const char* what) {
-        d.add_options()(name, po::value(target)->default_value(*target), core::run::helpText(keyTable(), name, what).c_str());
+        d.add_options()(name, core::run::defaulted(target), core::run::helpText(keyTable(), name, what).c_str());
     };
     key("run.checkpoint-interval", &c.checkpointInterval, "wall time between checkpoints");
     key("particles.count", &c.packing.count, "number of spheres N");
@@ -90,12 +90,17 @@ AnnealConfig parse(int argc, const char* const argv[])
     po::options_description scene = describe(config);
     po::options_description cli("command line only");
     cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
+        "version", po::bool_switch(&config.version), "print the code version (as written into every output file)")(
         "schedule", po::value(&config.schedule), "annealing schedule file (data/schedules/*.ini)")(
-        "scene", po::value(&config.scene), "scene file (INI) with any of the keys above")(
+        "scene", po::value(&config.scene), "scene file (INI) with any of the keys below")(
         "out", po::value(&config.out), "HDF5 output file")(
         "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
     core::run::parseCommandLineAndScene(argc, argv, cli, scene, "edwards_anneal");
-    if (!config.help) validate(config);
+    if (config.help) {
+        AnnealConfig defaults;
+        config.helpText = core::run::helpPage("edwards_anneal --schedule FILE --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]", cli, describe(defaults));
+    }
+    if (!config.help && !config.version) validate(config);
     return config;
 }
 

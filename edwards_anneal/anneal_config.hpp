@@ -22,6 +22,8 @@ struct AnnealConfig {
     std::string out;       ///< HDF5 output file
     bool resume = false;
     bool help = false;
+    bool version = false;     ///< --version
+    std::string helpText;     ///< the --help page (filled when help is asked)
 
     double checkpointInterval = 300.0; ///< run.checkpoint-interval [s of wall time]
     core::prepare::PackingSpec packing{200, 50e-6, 0.818, 0.5, 0.25, 1};

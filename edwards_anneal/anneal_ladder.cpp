@@ -2,6 +2,7 @@
 /// anneal_ladder: E_final(T*) and E_inherent(T*) from the leaves of edwards_anneal outputs, grouped
 /// by T*, with the standard errors from the independent paths (seeds) of each group.
 #include "core/io/h5_file.hpp"
+#include "core/run/help_version.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -13,10 +14,12 @@
 
 int main(int argc, char** argv)
 {
+    const char* usage = "anneal_ladder FILE.h5 [FILE.h5 ...]\n"
+                        "  per T*: leaves, mean E_final/(N unit) and E_inherent/(N unit), each +- the standard error over\n"
+                        "  the leaves, minima, quasi-stationary end states, max E_J/E, the smallest T_aux/unit below which a leaf's E stays within 1e-3";
+    if (core::run::answersHelpOrVersion(argc, argv, "anneal_ladder", usage)) return 0;
     if (argc < 2) {
-        std::cerr << "usage: anneal_ladder FILE.h5 [FILE.h5 ...]\n"
-                     "  per T*: leaves, mean E_final/(N unit) and E_inherent/(N unit), each +- the standard error over\n"
-                     "  the leaves, minima, quasi-stationary end states, max E_J/E, the smallest T_aux/unit below which a leaf's E stays within 1e-3\n";
+        std::cerr << "usage: " << usage << "\n";
         return 2;
     }
     struct Group {

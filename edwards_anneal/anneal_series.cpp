@@ -2,6 +2,7 @@
 /// anneal_series: prints the time series of one path of an edwards_anneal output as columns
 /// (for validation scripts and quick looks without h5py).
 #include "core/io/h5_file.hpp"
+#include "core/run/help_version.hpp"
 
 #include <iomanip>
 #include <iostream>
@@ -10,9 +11,11 @@
 
 int main(int argc, char** argv)
 {
+    const char* usage = "anneal_series FILE.h5 PATH [EVERY]\n  columns: step T_star T_aux E E_J rms_force max_force "
+                        "kinetic_temperature time_step segment";
+    if (core::run::answersHelpOrVersion(argc, argv, "anneal_series", usage)) return 0;
     if (argc < 3) {
-        std::cerr << "usage: anneal_series FILE.h5 PATH [EVERY]\n  columns: step T_star T_aux E E_J rms_force max_force "
-                     "kinetic_temperature time_step segment\n";
+        std::cerr << "usage: " << usage << "\n";
         return 2;
     }
     try {

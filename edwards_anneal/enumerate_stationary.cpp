@@ -4,6 +4,8 @@
 #include "enumeration_output.hpp"
 
 #include "core/enumerate/stationary_enumeration.hpp"
+#include "core/run/options.hpp"
+#include "core/version.hpp"
 
 #include <boost/program_options.hpp>
 
@@ -16,24 +18,28 @@ int main(int argc, char** argv)
     try {
         enumerate_stationary::Config c;
         po::options_description d("enumerate_stationary options");
-        d.add_options()("help", "this text")
+        d.add_options()("help", "this text")("version", "print the code version (as written into every output file)")
             ("out", po::value(&c.out)->required(), "HDF5 catalogue (FILE.h5); the text table goes to FILE.txt")
-            ("system.large-count", po::value(&c.system.largeCount)->default_value(c.system.largeCount), "large spheres (>= 1)")
-            ("system.small-count", po::value(&c.system.smallCount)->default_value(c.system.smallCount), "small spheres (>= 0)")
-            ("system.large-radius", po::value(&c.system.largeRadius)->default_value(c.system.largeRadius), "R_L [m]")
-            ("system.size-ratio", po::value(&c.system.sizeRatio)->default_value(c.system.sizeRatio), "R_S/R_L in (0, 1]")
-            ("system.phi", po::value(&c.system.phi)->default_value(c.system.phi), "volume fraction in (0, 1)")
-            ("enumerate.searches", po::value(&c.enumeration.searches)->default_value(c.enumeration.searches), "Newton searches (>= 1)")
-            ("enumerate.seed", po::value(&c.enumeration.seed)->default_value(c.enumeration.seed), "seed of the random starts")
-            ("enumerate.raw-fraction", po::value(&c.enumeration.rawFraction)->default_value(c.enumeration.rawFraction),
+            ("system.large-count", core::run::defaulted(&c.system.largeCount), "large spheres (>= 1)")
+            ("system.small-count", core::run::defaulted(&c.system.smallCount), "small spheres (>= 0)")
+            ("system.large-radius", core::run::defaulted(&c.system.largeRadius), "R_L [m]")
+            ("system.size-ratio", core::run::defaulted(&c.system.sizeRatio), "R_S/R_L in (0, 1]")
+            ("system.phi", core::run::defaulted(&c.system.phi), "volume fraction in (0, 1)")
+            ("enumerate.searches", core::run::defaulted(&c.enumeration.searches), "Newton searches (>= 1)")
+            ("enumerate.seed", core::run::defaulted(&c.enumeration.seed), "seed of the random starts")
+            ("enumerate.raw-fraction", core::run::defaulted(&c.enumeration.rawFraction, "1/3"),
              "share of starts not relaxed by FIRE first, [0, 1]")
-            ("enumerate.max-relax-steps", po::value(&c.enumeration.maxRelaxSteps)->default_value(c.enumeration.maxRelaxSteps),
+            ("enumerate.max-relax-steps", core::run::defaulted(&c.enumeration.maxRelaxSteps),
              "FIRE steps of a relaxed start, log-uniform in [1, this]")
-            ("enumerate.zero-mode-tolerance", po::value(&c.enumeration.zeroModeTolerance)->default_value(c.enumeration.zeroModeTolerance),
+            ("enumerate.zero-mode-tolerance", core::run::defaulted(&c.enumeration.zeroModeTolerance),
              "|lambda| <= this max|lambda| is a zero mode")
             ("weights.temperatures", po::value(&c.temperatures)->multitoken(), "T [J] for the table of weighted <E>");
         po::variables_map vm;
         po::store(po::parse_command_line(argc, argv, d), vm);
+        if (vm.count("version")) {
+            std::cout << "enumerate_stationary " << core::codeVersion() << "\n";
+            return 0;
+        }
         if (vm.count("help")) {
             std::cout << "usage: enumerate_stationary --out FILE.h5 [--section.key value ...]\n" << d << "\n";
             return 0;

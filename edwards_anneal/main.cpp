@@ -3,16 +3,20 @@
 #include "anneal_config.hpp"
 #include "run_anneal.hpp"
 
+#include "core/version.hpp"
+
 #include <iostream>
 
 int main(int argc, char** argv)
 {
     try {
         const edwards_anneal::AnnealConfig config = edwards_anneal::parse(argc, argv);
+        if (config.version) {
+            std::cout << "edwards_anneal " << core::codeVersion() << "\n";
+            return 0;
+        }
         if (config.help) {
-            edwards_anneal::AnnealConfig defaults;
-            std::cout << "usage: edwards_anneal --schedule FILE --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]\n"
-                      << edwards_anneal::describe(defaults) << "\n";
+            std::cout << config.helpText;
             return 0;
         }
         return edwards_anneal::runAnneal(config);

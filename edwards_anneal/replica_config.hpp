@@ -21,6 +21,8 @@ struct ReplicaConfig {
     std::string out;   ///< HDF5 output file
     bool resume = false;
     bool help = false;
+    bool version = false;     ///< --version
+    std::string helpText;     ///< the --help page (filled when help is asked)
 
     double checkpointInterval = 300.0; ///< run.checkpoint-interval [s of wall time]
     core::Index steps = 100000;        ///< run.steps: production steps of every replica

@@ -4,16 +4,20 @@
 #include "replica_config.hpp"
 #include "run_replica_exchange.hpp"
 
+#include "core/version.hpp"
+
 #include <iostream>
 
 int main(int argc, char** argv)
 {
     try {
         const edwards_anneal::ReplicaConfig config = edwards_anneal::parseReplica(argc, argv);
+        if (config.version) {
+            std::cout << "replica_exchange " << core::codeVersion() << "\n";
+            return 0;
+        }
         if (config.help) {
-            edwards_anneal::ReplicaConfig defaults;
-            std::cout << "usage: replica_exchange --packing.from PREP.h5 --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]\n"
-                      << edwards_anneal::describe(defaults) << "\n";
+            std::cout << config.helpText;
             return 0;
         }
         return edwards_anneal::runReplicaExchange(config);

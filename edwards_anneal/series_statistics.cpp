@@ -5,6 +5,7 @@
 /// after dropping the first DISCARD fraction (default 0.2) of the frames.
 #include "core/io/h5_file.hpp"
 #include "core/observe/block_average.hpp"
+#include "core/run/help_version.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -13,8 +14,10 @@
 
 int main(int argc, char** argv)
 {
+    const char* usage = "series_statistics FILE SERIES_GROUP [DISCARD]   (SERIES_GROUP holds value and step)";
+    if (core::run::answersHelpOrVersion(argc, argv, "series_statistics", usage)) return 0;
     if (argc < 3) {
-        std::cerr << "usage: series_statistics FILE SERIES_GROUP [DISCARD]   (SERIES_GROUP holds value and step)\n";
+        std::cerr << "usage: " << usage << "\n";
         return 2;
     }
     try {

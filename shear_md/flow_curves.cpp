@@ -5,6 +5,7 @@
 #include "core/io/h5_file.hpp"
 #include "core/observe/herschel_bulkley.hpp"
 #include "core/observe/linear_fit.hpp"
+#include "core/run/help_version.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -53,15 +54,15 @@ void writeFit(core::io::H5File& out, const std::string& name, const core::observ
 
 int main(int argc, char** argv)
 {
+    if (core::run::answersHelpOrVersion(argc, argv, "flow_curves",
+                                        "flow_curves --out fits.h5 run1.h5 run2.h5 ... (shear_md outputs, >= 4 rates)"))
+        return 0;
     std::string outPath;
     std::vector<std::string> inputs;
     for (int a = 1; a < argc; ++a) {
         if (std::strcmp(argv[a], "--out") == 0 && a + 1 < argc)
             outPath = argv[++a];
-        else if (std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0) {
-            std::cout << "usage: flow_curves --out fits.h5 run1.h5 run2.h5 ... (shear_md outputs, >= 4 rates)\n";
-            return 0;
-        } else
+        else
             inputs.emplace_back(argv[a]);
     }
     try {

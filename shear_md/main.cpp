@@ -5,6 +5,8 @@
 
 #include "core/contact/contact_law.hpp"
 
+#include "core/version.hpp"
+
 #include <iostream>
 
 int main(int argc, char** argv)
@@ -12,9 +14,12 @@ int main(int argc, char** argv)
     using namespace core::contact;
     try {
         const shear_md::ShearMdConfig config = shear_md::parse(argc, argv);
+        if (config.version) {
+            std::cout << "shear_md " << core::codeVersion() << "\n";
+            return 0;
+        }
         if (config.help) {
-            shear_md::ShearMdConfig defaults;
-            std::cout << "usage: shear_md [--section.key value ...]\n" << shear_md::describe(defaults) << "\n";
+            std::cout << config.helpText;
             return 0;
         }
         const Material& m = config.material;

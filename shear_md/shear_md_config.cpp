@@ -96,7 +96,7 @@ po::options_description describe(ShearMdConfig& c)
 {
     po::options_description d("shear_md options: every key is also a scene-file key ([section] key = value);\nthe command line wins over the scene");
     const auto key = [&](const char* name, auto* target, const char* what) {
-        d.add_options()(name, po::value(target)->default_value(*target), helpText(name, what).c_str());
+        d.add_options()(name, core::run::defaulted(target), helpText(name, what).c_str());
     };
     key("run.stages", &c.stages, "stages to run");
     key("run.threads", &c.threads, "OpenMP threads of the pair loop");
@@ -134,7 +134,7 @@ po::options_description describe(ShearMdConfig& c)
     key("shear.duration", &c.duration, "duration of the shear stage instead of a strain");
     key("thermostat.temperature", &c.temperature, "temperature of a Langevin bath on peculiar velocities");
     key("thermostat.friction", &c.bathFriction, "friction rate of the bath");
-    d.add_options()("measure.msd", po::value(&c.msdFlag)->default_value(c.msdFlag), helpText("measure.msd", "measure the MSD along z and D_z per species").c_str());
+    d.add_options()("measure.msd", core::run::defaulted(&c.msdFlag), helpText("measure.msd", "measure the MSD along z and D_z per species").c_str());
     key("measure.probe-force", &c.probeForce, "probe force f on each particle, +-f along z (mobility, T_eff)");
     key("measure.max-lag", &c.maxLag, "longest lag of the MSD and AD");
     key("measure.fit-from", &c.fitFrom, "start of the slope-fit window, as a fraction of max-lag");
@@ -163,11 +163,16 @@ ShearMdConfig parse(int argc, const char* const argv[])
     po::options_description scene = describe(config);
     po::options_description cli("command line only");
     cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
-        "scene", po::value(&config.scene), "scene file (INI) with any of the keys above")(
+        "version", po::bool_switch(&config.version), "print the code version (as written into every output file)")(
+        "scene", po::value(&config.scene), "scene file (INI) with any of the keys below")(
         "out", po::value(&config.out), "HDF5 output file")(
         "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
     core::run::parseCommandLineAndScene(argc, argv, cli, scene, "shear_md");
-    if (!config.help) validate(config);
+    if (config.help) {
+        ShearMdConfig defaults;
+        config.helpText = core::run::helpPage("shear_md [--scene FILE] --out FILE.h5 [--resume] [--section.key value ...]", cli, describe(defaults));
+    }
+    if (!config.help && !config.version) validate(config);
     return config;
 }
 

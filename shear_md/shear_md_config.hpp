@@ -20,6 +20,8 @@ struct ShearMdConfig {
     std::string out;              ///< HDF5 output file
     bool resume = false;          ///< continue `out` from its checkpoint
     bool help = false;
+    bool version = false;     ///< --version
+    std::string helpText;     ///< the --help page (filled when help is asked)
 
     std::string stages = "prepare,shear"; ///< run.stages: prepare, shear, or both
     int threads = 1;              ///< run.threads (OpenMP)

@@ -87,6 +87,11 @@ add_test(NAME cli.checkpoint_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
 add_test(NAME cli.stages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_stages)
+add_test(NAME cli.help_version
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_version.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_help_version
+                 $<TARGET_FILE:shear_md> $<TARGET_FILE:flow_curves> $<TARGET_FILE:edwards_anneal> $<TARGET_FILE:replica_exchange>
+                 $<TARGET_FILE:enumerate_stationary> $<TARGET_FILE:anneal_ladder> $<TARGET_FILE:anneal_series>
+                 $<TARGET_FILE:series_statistics> $<TARGET_FILE:compare> $<TARGET_FILE:study_report>)
 add_test(NAME cli.prepare_friction
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/prepare_friction.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_prepare_friction)
 add_test(NAME cli.dilute_fdr
@@ -109,7 +114,7 @@ add_test(NAME cli.random_kills
 add_test(NAME cli.random_kills_anneal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_anneal 3 1
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
                      cli.random_kills_anneal PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME validation.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2

@@ -8,6 +8,7 @@
 #include "study_page.hpp"
 
 #include "core/types.hpp"
+#include "core/version.hpp"
 
 #include <cstring>
 #include <filesystem>
@@ -17,12 +18,16 @@
 int main(int argc, char** argv)
 {
     std::string studyName, manifestPath, parametricPath, outDir;
-    const char* usage = "usage: study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR\n";
+    const char* usage = "usage: study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR [--help] [--version]\n";
     try {
         for (int a = 1; a < argc; ++a) {
             const std::string arg = argv[a];
             if (arg == "--help" || arg == "-h") {
                 std::cout << usage;
+                return 0;
+            }
+            if (arg == "--version") {
+                std::cout << "study_report " << core::codeVersion() << "\n";
                 return 0;
             }
             if (a + 1 >= argc) throw core::InputError("option '" + arg + "' needs a value (" + usage + ")");

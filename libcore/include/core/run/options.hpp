@@ -7,6 +7,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <charconv>
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,6 +28,46 @@ struct KeySpec {
     const char* unit;    ///< "" for dimensionless
     const char* allowed;
 };
+
+/// A value as a person writes it: the shortest text that reads back to the same double (0.3,
+/// 5e-05), not the 17 digits a stream prints at full precision (0.29999999999999999).
+template <class T>
+std::string asWritten(const T& value)
+{
+    if constexpr (std::is_floating_point_v<T>) {
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+        return std::string(text, end);
+    } else {
+        std::ostringstream out;
+        out << value;
+        return out.str();
+    }
+}
+
+/// An option bound to `target`, its current value the default, shown in --help as written.
+template <class T>
+auto defaulted(T* target)
+{
+    return boost::program_options::value(target)->default_value(*target, asWritten(*target));
+}
+
+/// The --help page: the usage line, the command-line-only options (--help, --version, --out, ...),
+/// then every scene key with its unit, default and allowed range.
+inline std::string helpPage(const std::string& usage, const boost::program_options::options_description& commandLine,
+                            const boost::program_options::options_description& keys)
+{
+    std::ostringstream out;
+    out << "usage: " << usage << "\n\n" << commandLine << "\n" << keys << "\n";
+    return out.str();
+}
+
+/// The same with the default shown as `written` (a default the code writes as 1.0 / 3.0).
+template <class T>
+auto defaulted(T* target, const char* written)
+{
+    return boost::program_options::value(target)->default_value(*target, written);
+}
 
 /// The entry of `name` in `table`. @throws std::logic_error when absent (a programming error)
 inline const KeySpec& keyOf(const std::vector<KeySpec>& table, const std::string& name)
