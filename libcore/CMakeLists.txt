@@ -61,3 +61,16 @@ grantherm_set_warnings(core)
 install(TARGETS core EXPORT granthermTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY include/core DESTINATION include)
 install(EXPORT granthermTargets NAMESPACE grantherm:: DESTINATION lib/cmake/grantherm)
+# The package files, so that another project's find_package(grantherm) finds grantherm::core.
+include(CMakePackageConfigHelpers)
+if(OpenMP_CXX_FOUND)
+  set(GRANTHERM_EXPORT_OPENMP TRUE)
+else()
+  set(GRANTHERM_EXPORT_OPENMP FALSE)
+endif()
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/granthermConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/granthermConfig.cmake INSTALL_DESTINATION lib/cmake/grantherm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/granthermConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/granthermConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/granthermConfigVersion.cmake
+  DESTINATION lib/cmake/grantherm)

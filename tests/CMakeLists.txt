@@ -87,6 +87,9 @@ add_test(NAME cli.checkpoint_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
 add_test(NAME cli.stages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_stages)
+add_test(NAME cli.cmake_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/install_consumer.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer ${CMAKE_CURRENT_BINARY_DIR}/cli_cmake_package)
 add_test(NAME cli.help_version
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_version.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_help_version
                  $<TARGET_FILE:shear_md> $<TARGET_FILE:flow_curves> $<TARGET_FILE:edwards_anneal> $<TARGET_FILE:replica_exchange>
@@ -114,7 +117,7 @@ add_test(NAME cli.random_kills
 add_test(NAME cli.random_kills_anneal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_anneal 3 1
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.cmake_package cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
                      cli.random_kills_anneal PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME validation.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2
