@@ -3,6 +3,7 @@
 #include "anneal_config.hpp"
 
 #include "core/run/options.hpp"
+#include "core/run/shared_keys.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -15,24 +16,12 @@ namespace {
 
 const std::vector<core::run::KeySpec>& keyTable()
 {
-    static const std::vector<core::run::KeySpec> keys{
+    // its own keys, then the shared ones (core/run/shared_keys.hpp)
+    static const std::vector<core::run::KeySpec> keys = core::run::withShared({
         {"run.checkpoint-interval", "s", "> 0 (wall-clock seconds)"},
-        {"particles.count", "", ">= 2"},
-        {"particles.large-radius", "m", "> 0"},
-        {"particles.size-ratio", "", "0 < R_S/R_L <= 1"},
-        {"particles.large-fraction", "", "0 <= fraction <= 1"},
-        {"material.shear-modulus", "Pa", "> 0"},
-        {"material.poisson-ratio", "", "-1 < nu < 0.5"},
-        {"material.density", "kg/m^3", "> 0"},
         {"contact.damping-ratio", "", "0 <= zeta < 1 (preparation only: the landscape has no damping)"},
         {"packing.phi", "", "insertion-phi < phi <= 0.80 (jammed: the sampler needs contacts)"},
-        {"packing.insertion-phi", "", "0 < phi <= 0.35"},
-        {"packing.seed", "", "any unsigned integer"},
         {"packing.from", "", "an existing .h5 with /prepared (shear_md run.stages=prepare, or edwards_anneal output)"},
-        {"prepare.compression-time", "tau", "> 0"},
-        {"prepare.damping-time", "tau", "> 0"},
-        {"prepare.max-relaxation-time", "tau", ">= prepare.min-relaxation-time"},
-        {"prepare.min-relaxation-time", "tau", ">= 0"},
         {"sampler.c-J", "m/N", ">= 0 (0: 1/<k_n> of the prepared packing, so E_J ~ E)"},
         {"sampler.friction-ratio", "", "0 < gamma/omega_max <= 1"},
         {"sampler.omega-dt", "", "0 < omega_max dt <= 0.5"},
@@ -40,7 +29,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"sampler.seed", "", "any unsigned integer (run seed of the Langevin noise)"},
         {"neighbor.skin", "m", "> 0"},
         {"minimum.tolerance", "", "0 < tol < 1 (Hessian eigenvalues above -tol lambda_max count as >= 0)"},
-    };
+    }, {&core::run::materialKeys(), &core::run::packingKeys()});
     return keys;
 }
 
@@ -58,22 +47,13 @@ po::options_description describe(AnnealConfig& c)
         d.add_options()(name, core::run::defaulted(target), core::run::helpText(keyTable(), name, what).c_str());
     };
     key("run.checkpoint-interval", &c.checkpointInterval, "wall time between checkpoints");
-    key("particles.count", &c.packing.count, "number of spheres N");
-    key("particles.large-radius", &c.packing.largeRadius, "radius R_L of the large spheres");
-    key("particles.size-ratio", &c.packing.sizeRatio, "R_S/R_L");
-    key("particles.large-fraction", &c.packing.largeFraction, "fraction of large spheres");
-    key("material.shear-modulus", &c.material.shearModulus, "shear modulus G");
-    key("material.poisson-ratio", &c.material.poissonRatio, "Poisson ratio nu");
-    key("material.density", &c.material.density, "grain density rho");
+    core::run::describeParticleKeys(d, c.packing);
+    core::run::describeMaterialKeys(d, c.material);
     key("contact.damping-ratio", &c.material.dampingRatio, "normal damping ratio zeta of the preparation");
     key("packing.phi", &c.phi, "target volume fraction");
-    key("packing.insertion-phi", &c.packing.insertionPhi, "volume fraction of the random insertion");
-    key("packing.seed", &c.packing.seed, "seed of the random insertion");
+    core::run::describeInsertionKeys(d, c.packing);
     key("packing.from", &c.from, "start from this prepared packing instead of preparing one");
-    key("prepare.compression-time", &c.protocol.compressionTime, "duration of the isotropic compression");
-    key("prepare.damping-time", &c.protocol.dampingTime, "m_L/b of the preparation drag");
-    key("prepare.max-relaxation-time", &c.protocol.maxRelaxationTime, "longest relaxation");
-    key("prepare.min-relaxation-time", &c.protocol.minRelaxationTime, "shortest relaxation");
+    core::run::describePreparationKeys(d, c.protocol);
     key("sampler.c-J", &c.jammedCoefficient, "c_J of E_J = c_J sum_i |F_i|^2");
     key("sampler.friction-ratio", &c.frictionRatio, "Langevin friction gamma in units of omega_max of U");
     key("sampler.omega-dt", &c.omegaDt, "omega_max dt at every re-check of the time step");
@@ -86,22 +66,12 @@ po::options_description describe(AnnealConfig& c)
 
 AnnealConfig parse(int argc, const char* const argv[])
 {
-    AnnealConfig config;
-    po::options_description scene = describe(config);
-    po::options_description cli("command line only");
-    cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
-        "version", po::bool_switch(&config.version), "print the code version (as written into every output file)")(
-        "schedule", po::value(&config.schedule), "annealing schedule file (data/schedules/*.ini)")(
-        "scene", po::value(&config.scene), "scene file (INI) with any of the keys below")(
-        "out", po::value(&config.out), "HDF5 output file")(
-        "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
-    core::run::parseCommandLineAndScene(argc, argv, cli, scene, "edwards_anneal");
-    if (config.help) {
-        AnnealConfig defaults;
-        config.helpText = core::run::helpPage("edwards_anneal --schedule FILE --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]", cli, describe(defaults));
-    }
-    if (!config.help && !config.version) validate(config);
-    return config;
+    return core::run::parseProgram<AnnealConfig>(argc, argv, "edwards_anneal", "--schedule FILE --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]",
+                                          [](AnnealConfig& c) { return describe(c); }, [](const AnnealConfig& c) { validate(c); },
+                                          [](po::options_description& cli, AnnealConfig& c) {
+                                              cli.add_options()("schedule", po::value(&c.schedule),
+                                                                "annealing schedule file (data/schedules/*.ini)");
+                                          });
 }
 
 void validate(const AnnealConfig& c)
@@ -126,12 +96,7 @@ void validate(const AnnealConfig& c)
     require(c.skin > 0.0 && std::isfinite(c.skin), "neighbor.skin", c.skin);
     require(c.minimumTolerance > 0.0 && c.minimumTolerance < 1.0, "minimum.tolerance", c.minimumTolerance);
     if (c.schedule.empty()) throw core::InputError("--schedule is missing: give an annealing schedule (data/schedules/*.ini)");
-    if (c.out.empty()) throw core::InputError("--out is missing: give the HDF5 output file");
-    const std::filesystem::path outDir = std::filesystem::absolute(c.out).parent_path();
-    if (!std::filesystem::is_directory(outDir))
-        throw core::InputError("--out = '" + c.out + "': the directory '" + outDir.string() + "' does not exist");
-    if (c.resume && !std::filesystem::is_regular_file(c.out + ".checkpoint.h5"))
-        throw core::InputError("--resume: no checkpoint '" + c.out + ".checkpoint.h5' to continue from");
+    core::run::requireOutput(c.out, c.resume);
 }
 
 std::vector<std::pair<std::string, std::string>> resolvedKeys(const AnnealConfig& c)
@@ -140,6 +105,10 @@ std::vector<std::pair<std::string, std::string>> resolvedKeys(const AnnealConfig
     return core::run::resolvedKeys(describe(copy), "edwards_anneal");
 }
 
-std::vector<std::pair<std::string, std::string>> keyUnits() { return core::run::keyUnits(keyTable()); }
+std::vector<std::pair<std::string, std::string>> keyUnits()
+{
+    AnnealConfig defaults; // in the order of the description, as resolvedKeys lists them
+    return core::run::keyUnits(describe(defaults), keyTable());
+}
 
 } // namespace edwards_anneal

@@ -3,6 +3,7 @@
 #include "replica_config.hpp"
 
 #include "core/run/options.hpp"
+#include "core/run/shared_keys.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -16,11 +17,10 @@ namespace {
 
 const std::vector<core::run::KeySpec>& keyTable()
 {
-    static const std::vector<core::run::KeySpec> keys{
+    // its own keys, then the shared ones (core/run/shared_keys.hpp)
+    static const std::vector<core::run::KeySpec> keys = core::run::withShared({
         {"run.checkpoint-interval", "s", "> 0 (wall-clock seconds)"},
         {"run.steps", "", ">= 20 ladder.swap-every (production steps of every replica)"},
-        {"material.shear-modulus", "Pa", "> 0"},
-        {"material.poisson-ratio", "", "-1 < nu < 0.5"},
         {"packing.from", "", "an existing .h5 with /prepared (shear_md run.stages=prepare, or edwards_anneal output)"},
         {"ladder.mode", "", "canonical (e^{-E/T}, the inherent-structure ensemble) | makse-kurchan (fixed T*, ladder in T_aux)"},
         {"ladder.temperatures", "temperature-unit", "at least 2 numbers > 0, strictly increasing (T, or T_aux in makse-kurchan)"},
@@ -40,7 +40,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"sampler.recheck-every", "", ">= 1 (steps between re-checks of dt)"},
         {"sampler.seed", "", "any unsigned integer (run seed: every replica's noise and the swap acceptance)"},
         {"neighbor.skin", "m", "> 0"},
-    };
+    }, {&core::run::materialKeys()});
     return keys;
 }
 
@@ -65,8 +65,7 @@ po::options_description describe(ReplicaConfig& c)
     };
     key("run.checkpoint-interval", &c.checkpointInterval, "wall time between checkpoints");
     key("run.steps", &c.steps, "production steps of every replica");
-    key("material.shear-modulus", &c.material.shearModulus, "shear modulus G");
-    key("material.poisson-ratio", &c.material.poissonRatio, "Poisson ratio nu");
+    core::run::describeMaterialKeys(d, c.material);
     key("packing.from", &c.from, "the prepared packing every replica starts from (required)");
     key("ladder.mode", &c.mode, "the measure of each rung");
     key("ladder.temperatures", &c.temperatures, "the rungs' temperatures");
@@ -91,21 +90,8 @@ po::options_description describe(ReplicaConfig& c)
 
 ReplicaConfig parseReplica(int argc, const char* const argv[])
 {
-    ReplicaConfig config;
-    po::options_description scene = describe(config);
-    po::options_description cli("command line only");
-    cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
-        "version", po::bool_switch(&config.version), "print the code version (as written into every output file)")(
-        "scene", po::value(&config.scene), "scene file (INI) with any of the keys below")(
-        "out", po::value(&config.out), "HDF5 output file")(
-        "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
-    core::run::parseCommandLineAndScene(argc, argv, cli, scene, "replica_exchange");
-    if (config.help) {
-        ReplicaConfig defaults;
-        config.helpText = core::run::helpPage("replica_exchange --packing.from PREP.h5 --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]", cli, describe(defaults));
-    }
-    if (!config.help && !config.version) validate(config);
-    return config;
+    return core::run::parseProgram<ReplicaConfig>(argc, argv, "replica_exchange", "--packing.from PREP.h5 --out FILE.h5 [--scene FILE] [--resume] [--section.key value ...]",
+                                          [](ReplicaConfig& c) { return describe(c); }, [](const ReplicaConfig& c) { validate(c); });
 }
 
 std::vector<double> ladderTemperatures(const ReplicaConfig& c)
@@ -190,12 +176,7 @@ void validate(const ReplicaConfig& c)
     if (!std::filesystem::is_regular_file(c.from))
         throw core::InputError("packing.from = '" + c.from + "' does not exist; allowed: " +
                                core::run::keyOf(keyTable(), "packing.from").allowed);
-    if (c.out.empty()) throw core::InputError("--out is missing: give the HDF5 output file");
-    const std::filesystem::path outDir = std::filesystem::absolute(c.out).parent_path();
-    if (!std::filesystem::is_directory(outDir))
-        throw core::InputError("--out = '" + c.out + "': the directory '" + outDir.string() + "' does not exist");
-    if (c.resume && !std::filesystem::is_regular_file(c.out + ".checkpoint.h5"))
-        throw core::InputError("--resume: no checkpoint '" + c.out + ".checkpoint.h5' to continue from");
+    core::run::requireOutput(c.out, c.resume);
 }
 
 std::vector<std::pair<std::string, std::string>> resolvedKeys(const ReplicaConfig& c)
@@ -204,6 +185,10 @@ std::vector<std::pair<std::string, std::string>> resolvedKeys(const ReplicaConfi
     return core::run::resolvedKeys(describe(copy), "replica_exchange");
 }
 
-std::vector<std::pair<std::string, std::string>> replicaKeyUnits() { return core::run::keyUnits(keyTable()); }
+std::vector<std::pair<std::string, std::string>> replicaKeyUnits()
+{
+    ReplicaConfig defaults; // in the order of the description, as resolvedKeys lists them
+    return core::run::keyUnits(describe(defaults), keyTable());
+}
 
 } // namespace edwards_anneal

@@ -3,6 +3,7 @@
 #include "shear_md_config.hpp"
 
 #include "core/run/options.hpp"
+#include "core/run/shared_keys.hpp"
 #include "core/version.hpp"
 
 #include <algorithm>
@@ -20,30 +21,18 @@ namespace {
 
 const std::vector<core::run::KeySpec>& keyTable()
 {
-    static const std::vector<core::run::KeySpec> keys{
+    // its own keys, then the shared ones (core/run/shared_keys.hpp)
+    static const std::vector<core::run::KeySpec> keys = core::run::withShared({
         {"run.stages", "", "prepare, shear, or prepare,shear"},
         {"run.threads", "", "1 to 256"},
         {"run.checkpoint-interval", "s", "> 0 (wall-clock seconds)"},
-        {"particles.count", "", ">= 2"},
-        {"particles.large-radius", "m", "> 0"},
-        {"particles.size-ratio", "", "0 < R_S/R_L <= 1"},
-        {"particles.large-fraction", "", "0 <= fraction <= 1"},
-        {"material.shear-modulus", "Pa", "> 0"},
-        {"material.poisson-ratio", "", "-1 < nu < 0.5"},
-        {"material.density", "kg/m^3", "> 0"},
         {"contact.friction", "", ">= 0 (0 selects the frictionless law, no tangential history)"},
         {"contact.damping-ratio", "", "0 <= zeta < 1"},
         {"contact.tangential-spring", "", "rescaled (LAMMPS mindlin_rescale/force) or total-displacement (LAMMPS mindlin)"},
         {"packing.phi", "", "insertion-phi < phi <= 0.80"},
         {"packing.expand-from", "", "0 < phi <= 0.80"},
-        {"packing.insertion-phi", "", "0 < phi <= 0.35"},
-        {"packing.seed", "", "any unsigned integer"},
         {"packing.from", "", "an existing .h5 (from run.stages=prepare) or LAMMPS .data file"},
         {"packing.from-length-unit", "m", ">= 0 (0: one LAMMPS length unit is d_L)"},
-        {"prepare.compression-time", "tau", "> 0"},
-        {"prepare.damping-time", "tau", "> 0"},
-        {"prepare.max-relaxation-time", "tau", ">= prepare.min-relaxation-time"},
-        {"prepare.min-relaxation-time", "tau", ">= 0"},
         {"prepare.expansion-step", "", "0 < dphi <= 0.05"},
         {"prepare.friction", "", "contact (contact.friction throughout) or a number 0 <= mu <= contact.friction"},
         {"shear.inertial-number", "", ">= 0; sets the rate when shear.rate = 0 (0 with shear.rate = 0: no shear)"},
@@ -73,7 +62,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"output.snapshot-strain", "", ">= 0 (0: first and last state only)"},
         {"output.xyz", "", "a writable path, or empty"},
         {"output.lammps", "", "a writable path, or empty (atom_style sphere, units of packing.from-length-unit)"},
-    };
+    }, {&core::run::materialKeys(), &core::run::packingKeys()});
     return keys;
 }
 
@@ -101,13 +90,8 @@ po::options_description describe(ShearMdConfig& c)
     key("run.stages", &c.stages, "stages to run");
     key("run.threads", &c.threads, "OpenMP threads of the pair loop");
     key("run.checkpoint-interval", &c.checkpointInterval, "wall time between checkpoints");
-    key("particles.count", &c.packing.count, "number of spheres N");
-    key("particles.large-radius", &c.packing.largeRadius, "radius R_L of the large spheres");
-    key("particles.size-ratio", &c.packing.sizeRatio, "R_S/R_L");
-    key("particles.large-fraction", &c.packing.largeFraction, "fraction of large spheres");
-    key("material.shear-modulus", &c.material.shearModulus, "shear modulus G");
-    key("material.poisson-ratio", &c.material.poissonRatio, "Poisson ratio nu");
-    key("material.density", &c.material.density, "grain density rho");
+    core::run::describeParticleKeys(d, c.packing);
+    core::run::describeMaterialKeys(d, c.material);
     key("contact.friction", &c.material.friction, "Coulomb friction coefficient mu");
     key("contact.damping-ratio", &c.material.dampingRatio, "normal damping ratio zeta");
     key("contact.tangential-spring", &c.tangentialSpring,
@@ -115,14 +99,10 @@ po::options_description describe(ShearMdConfig& c)
         "or the accumulated tangential displacement");
     key("packing.phi", &c.phi, "target volume fraction");
     key("packing.expand-from", &c.expandFrom, "states below this phi are made by expanding a packing compressed to it");
-    key("packing.insertion-phi", &c.packing.insertionPhi, "volume fraction of the random insertion");
-    key("packing.seed", &c.packing.seed, "seed of the random insertion");
+    core::run::describeInsertionKeys(d, c.packing);
     key("packing.from", &c.from, "start from this prepared packing instead of preparing one");
     key("packing.from-length-unit", &c.fromLengthUnit, "SI length of one LAMMPS length unit");
-    key("prepare.compression-time", &c.protocol.compressionTime, "duration of the isotropic compression");
-    key("prepare.damping-time", &c.protocol.dampingTime, "m_L/b of the preparation drag");
-    key("prepare.max-relaxation-time", &c.protocol.maxRelaxationTime, "longest relaxation");
-    key("prepare.min-relaxation-time", &c.protocol.minRelaxationTime, "shortest relaxation");
+    core::run::describePreparationKeys(d, c.protocol);
     key("prepare.expansion-step", &c.protocol.expansionStep, "phi decrement per expansion step");
     key("prepare.friction", &c.preparationFrictionKey,
         "Coulomb mu while the packing is made; the shear uses contact.friction. 0 compresses frictionless and "
@@ -159,21 +139,8 @@ po::options_description describe(ShearMdConfig& c)
 
 ShearMdConfig parse(int argc, const char* const argv[])
 {
-    ShearMdConfig config;
-    po::options_description scene = describe(config);
-    po::options_description cli("command line only");
-    cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
-        "version", po::bool_switch(&config.version), "print the code version (as written into every output file)")(
-        "scene", po::value(&config.scene), "scene file (INI) with any of the keys below")(
-        "out", po::value(&config.out), "HDF5 output file")(
-        "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
-    core::run::parseCommandLineAndScene(argc, argv, cli, scene, "shear_md");
-    if (config.help) {
-        ShearMdConfig defaults;
-        config.helpText = core::run::helpPage("shear_md [--scene FILE] --out FILE.h5 [--resume] [--section.key value ...]", cli, describe(defaults));
-    }
-    if (!config.help && !config.version) validate(config);
-    return config;
+    return core::run::parseProgram<ShearMdConfig>(argc, argv, "shear_md", "[--scene FILE] --out FILE.h5 [--resume] [--section.key value ...]",
+                                          [](ShearMdConfig& c) { return describe(c); }, [](const ShearMdConfig& c) { validate(c); });
 }
 
 double preparationFriction(const ShearMdConfig& c)
@@ -263,12 +230,7 @@ void validate(const ShearMdConfig& c)
     require(c.skin > 0.0 && std::isfinite(c.skin), "neighbor.skin", c.skin);
     require(c.samples >= 10, "output.samples", c.samples);
     require(c.snapshotStrain >= 0.0 && std::isfinite(c.snapshotStrain), "output.snapshot-strain", c.snapshotStrain);
-    if (c.out.empty()) throw core::InputError("--out is missing: give the HDF5 output file");
-    const std::filesystem::path outDir = std::filesystem::absolute(c.out).parent_path();
-    if (!std::filesystem::is_directory(outDir))
-        throw core::InputError("--out = '" + c.out + "': the directory '" + outDir.string() + "' does not exist");
-    if (c.resume && !std::filesystem::is_regular_file(c.out + ".checkpoint.h5"))
-        throw core::InputError("--resume: no checkpoint '" + c.out + ".checkpoint.h5' to continue from");
+    core::run::requireOutput(c.out, c.resume);
 }
 
 std::vector<double> forceList(const char* key, const std::string& text)
@@ -302,6 +264,10 @@ std::vector<std::pair<std::string, std::string>> resolvedKeys(const ShearMdConfi
     return core::run::resolvedKeys(describe(copy), "shear_md");
 }
 
-std::vector<std::pair<std::string, std::string>> keyUnits() { return core::run::keyUnits(keyTable()); }
+std::vector<std::pair<std::string, std::string>> keyUnits()
+{
+    ShearMdConfig defaults; // in the order of the description, as resolvedKeys lists them
+    return core::run::keyUnits(describe(defaults), keyTable());
+}
 
 } // namespace shear_md

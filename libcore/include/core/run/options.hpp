@@ -9,7 +9,9 @@
 
 #include <charconv>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -160,11 +162,55 @@ inline void parseCommandLineAndScene(int argc, const char* const argv[],
     }
 }
 
-/// (key, unit) of every key of the table, "1" for dimensionless.
-inline std::vector<std::pair<std::string, std::string>> keyUnits(const std::vector<KeySpec>& table)
+/// --out names a file in an existing directory, and --resume has a checkpoint to continue from.
+/// @throws InputError naming the option
+inline void requireOutput(const std::string& out, bool resume)
+{
+    if (out.empty()) throw InputError("--out is missing: give the HDF5 output file");
+    const std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
+    if (!std::filesystem::is_directory(dir))
+        throw InputError("--out = '" + out + "': the directory '" + dir.string() + "' does not exist");
+    if (resume && !std::filesystem::is_regular_file(out + ".checkpoint.h5"))
+        throw InputError("--resume: no checkpoint '" + out + ".checkpoint.h5' to continue from");
+}
+
+/// The command line of a simulation program: --help, --version, --scene, --out and --resume
+/// (`extra` adds its own, e.g. --schedule), then every key of `describe(config)`, parsed from the
+/// command line and the scene file. Fills config.helpText when --help is asked, and validates the
+/// configuration otherwise. @throws InputError naming the key
+template <class Config, class Describe, class Validate>
+Config parseProgram(int argc, const char* const argv[], const char* program, const char* usage, Describe describe,
+                    Validate validate, const std::function<void(boost::program_options::options_description&, Config&)>& extra = {})
+{
+    namespace po = boost::program_options;
+    Config config;
+    po::options_description scene = describe(config);
+    po::options_description cli("command line only");
+    cli.add_options()("help,h", po::bool_switch(&config.help), "print this help")(
+        "version", po::bool_switch(&config.version), "print the code version (as written into every output file)");
+    if (extra) extra(cli, config);
+    cli.add_options()("scene", po::value(&config.scene), "scene file (INI) with any of the keys below")(
+        "out", po::value(&config.out), "HDF5 output file")(
+        "resume", po::bool_switch(&config.resume), "continue --out from its checkpoint");
+    parseCommandLineAndScene(argc, argv, cli, scene, program);
+    if (config.help) {
+        Config defaults;
+        config.helpText = helpPage(std::string(program) + " " + usage, cli, describe(defaults));
+    }
+    if (!config.help && !config.version) validate(config);
+    return config;
+}
+
+/// (key, unit) of every key of the description, in its order, from the table ("1" for
+/// dimensionless); a key missing from the table is a programming error (std::logic_error).
+inline std::vector<std::pair<std::string, std::string>> keyUnits(const boost::program_options::options_description& description,
+                                                                 const std::vector<KeySpec>& table)
 {
     std::vector<std::pair<std::string, std::string>> out;
-    for (const KeySpec& k : table) out.emplace_back(k.name, *k.unit ? k.unit : "1");
+    for (const auto& option : description.options()) {
+        const KeySpec& k = keyOf(table, option->long_name());
+        out.emplace_back(k.name, *k.unit ? k.unit : "1");
+    }
     return out;
 }
 
