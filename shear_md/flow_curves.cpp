@@ -91,10 +91,13 @@ int main(int argc, char** argv)
         for (const auto& p : points) rate.push_back(p.rate), sigma.push_back(p.sigma), sigmaErr.push_back(p.sigmaErr);
         auto out = core::io::H5File::create(outPath);
         const auto hb = core::observe::fitHerschelBulkley(rate, sigma, sigmaErr);
-        std::cout << std::setprecision(4) << "Herschel-Bulkley sigma_xy = sigma_0 + A rate^n over " << hb.points << " rates:\n"
-                  << "  sigma_0 = " << hb.yieldStress << " +- " << hb.yieldStressError << " Pa, A = " << hb.consistency
-                  << " +- " << hb.consistencyError << ", n = " << hb.exponent << " +- " << hb.exponentError
-                  << ", chi2_red = " << hb.reducedChiSquare << "\n";
+        if (hb.failure.empty())
+            std::cout << std::setprecision(4) << "Herschel-Bulkley sigma_xy = sigma_0 + A rate^n over " << hb.points << " rates:\n"
+                      << "  sigma_0 = " << hb.yieldStress << " +- " << hb.yieldStressError << " Pa, A = " << hb.consistency
+                      << " +- " << hb.consistencyError << ", n = " << hb.exponent << " +- " << hb.exponentError
+                      << ", chi2_red = " << hb.reducedChiSquare << "\n";
+        else
+            std::cerr << "flow_curves: Herschel-Bulkley over " << hb.points << " rates: NaN, " << hb.failure << "\n";
         const auto put = [&](const char* name, double v, const char* unit, const char* what) {
             out.writeDataset(std::string("/fits/herschel_bulkley/") + name, std::span<const double>(&v, 1), {}, unit, what);
         };
@@ -105,6 +108,7 @@ int main(int argc, char** argv)
         put("n", hb.exponent, "1", "flow exponent");
         put("n_err", hb.exponentError, "1", "standard error");
         put("reduced_chi2", hb.reducedChiSquare, "1", "reduced chi^2");
+        if (!hb.failure.empty()) out.setAttribute("/fits/herschel_bulkley/sigma_0", "not_measured_because", hb.failure);
         // Apparent viscosity η = σ/γ̇ and η/T_K^½, whose exponent −α the paper plots.
         std::vector<Point> viscosity = points;
         for (auto& p : viscosity) {

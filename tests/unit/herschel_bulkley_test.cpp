@@ -77,3 +77,17 @@ TEST(HerschelBulkleyFit, RejectsTooFewOrInvalidPoints)
     EXPECT_THROW(core::observe::fitHerschelBulkley({1, 2, 3}, {1, 2, 3}, {1, 1, 1}), core::InputError);
     EXPECT_THROW(core::observe::fitHerschelBulkley({1, 2, 3, -4}, {1, 2, 3, 4}, {1, 1, 1, 1}), core::InputError);
 }
+
+TEST(HerschelBulkleyFit, AFlowCurveFlatterThanAnyPowerIsReportedAsNotMeasuredNotThrown)
+{
+    // The claims study's frictional φ = 0.6623 (N = 500): σ_xy rises by 23% over 2.5 decades of γ̇,
+    // so σ₀ and A γ̇ⁿ trade off as n → 0 and the fit cannot converge. That is a result to report
+    // (NaN with the reason), not an input error that stops the workflow.
+    const std::vector<double> rate{340.22, 1134.1, 11341, 113408};
+    const std::vector<double> stress{5.516e7, 6.049e7, 6.388e7, 6.788e7};
+    const std::vector<double> error{5.90e6, 4.48e6, 2.36e6, 2.35e6};
+    const auto fit = core::observe::fitHerschelBulkley(rate, stress, error);
+    EXPECT_FALSE(fit.failure.empty());
+    EXPECT_TRUE(std::isnan(fit.yieldStress) && std::isnan(fit.exponent) && std::isnan(fit.yieldStressError));
+    EXPECT_EQ(fit.points, 4);
+}

@@ -5,6 +5,7 @@
 #include "core/types.hpp"
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
 #include <algorithm>
@@ -83,7 +84,7 @@ HerschelBulkley fitHerschelBulkley(const std::vector<double>& shearRate, const s
     gsl_vector_view x0 = gsl_vector_view_array(start, 3);
     gsl_multifit_nlinear_init(&x0.vector, &fdf, w);
     int info = 0;
-    const int status = gsl_multifit_nlinear_driver(500, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w);
+    const int status = gsl_multifit_nlinear_driver(5000, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w);
     gsl_matrix* jac = gsl_multifit_nlinear_jac(w);
     gsl_matrix* covariance = gsl_matrix_alloc(3, 3);
     gsl_multifit_nlinear_covar(jac, 0.0, covariance);
@@ -103,8 +104,15 @@ HerschelBulkley fitHerschelBulkley(const std::vector<double>& shearRate, const s
     out.exponentError = scale * std::sqrt(gsl_matrix_get(covariance, 2, 2));
     gsl_matrix_free(covariance);
     gsl_multifit_nlinear_free(w);
-    if (status != GSL_SUCCESS || !std::isfinite(out.exponent))
-        throw InputError("Herschel-Bulkley fit did not converge (GSL status " + std::to_string(status) + ")");
+    if (status != GSL_SUCCESS || !std::isfinite(out.exponent) || !std::isfinite(out.yieldStressError)) {
+        HerschelBulkley failed;
+        failed.points = out.points;
+        failed.yieldStress = failed.yieldStressError = failed.consistency = failed.consistencyError = NAN;
+        failed.exponent = failed.exponentError = failed.reducedChiSquare = NAN;
+        failed.failure = std::string("the fit did not converge (GSL: ") + gsl_strerror(status) + ", n = " + std::to_string(out.exponent) +
+                         " at the last iterate); sigma_0 and A rate^n cannot be told apart from these points";
+        return failed;
+    }
     return out;
 }
 
