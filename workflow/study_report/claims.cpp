@@ -10,6 +10,7 @@
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -340,7 +341,7 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
                     "flow_curves, " + f.friction + " φ = " + f.phi, "", ""};
             if (!ok) {
                 c.verdict = "inconclusive";
-                c.statistic = "no finite fit";
+                c.statistic = "no finite fit (flow_curves says why: not_measured_because)";
             } else {
                 c.statistic = zText(y.value / y.error) + " of σ_0 against 0 (one-sided at 95%: z > 1.64)";
                 c.verdict = y.value / y.error > 1.64 ? "reproduced" : (y.value / y.error < -kZ95 ? "refuted" : "inconclusive");
@@ -409,10 +410,16 @@ void edwards(const StudyData& s, std::vector<Claim>& out)
         Claim c{claim, "X_E/T_eff ≈ 1 (T* = 2.9e-5 J against T_eff = 2.8e-5 J)",
                 "X_E/T_eff = " + withError(e.ratio) + " (X_E = " + withError(e.compactivity) + ", T_eff = " + withError(e.effective) + ")",
                 "compare, emulsion r = " + e.rate, "", ""};
-        c.statistic = "compare's verdict '" + e.verdict + "' (its report states the annealing's convergence and the measure)";
-        c.verdict = e.verdict == "consistent" ? "reproduced (see the caveats of the ergodicity report)"
-                    : e.verdict == "inconsistent" ? "refuted"
-                                                  : "inconclusive";
+        c.statistic = "compare's verdict: " + e.verdict + " at 95%";
+        if (e.convergence != "converged") {
+            // A verdict that changes with the annealing length belongs to the protocol, not to the measure.
+            c.statistic += "; but the annealing's E(T*) is " + (e.convergence.empty() ? std::string("not checked for convergence")
+                                                                                      : e.convergence) +
+                           " in its length, so the verdict is that of this protocol (see the ergodicity report)";
+            c.verdict = "inconclusive";
+        } else {
+            c.verdict = e.verdict == "consistent" ? "reproduced" : e.verdict == "inconsistent" ? "refuted" : "inconclusive";
+        }
         out.push_back(c);
     }
 }
@@ -434,6 +441,13 @@ std::vector<Claim> evaluateClaims(const StudyData& study)
     shearJamming(study, out);
     isfAgreement(study, out);
     edwards(study, out);
+    // Rows of one claim together, in the order the claims first appear.
+    std::vector<std::string> order;
+    for (const Claim& c : out)
+        if (std::find(order.begin(), order.end(), c.claim) == order.end()) order.push_back(c.claim);
+    std::stable_sort(out.begin(), out.end(), [&](const Claim& a, const Claim& b) {
+        return std::find(order.begin(), order.end(), a.claim) < std::find(order.begin(), order.end(), b.claim);
+    });
     return out;
 }
 

@@ -152,11 +152,14 @@ std::vector<Figure> drawFigures(const StudyData& s, const std::string& dir)
             if (key.first != friction) continue;
             for (const FlowFit& fit : s.flows)
                 if (fit.friction == friction && fit.phi == key.second) {
-                    hb << ", \\\n       " << fit.yieldStress.value << " + " << fit.consistency.value << " * x**(" << fit.exponent.value
-                       << ") w l lt " << style << " t \"HB: σ_0 = " << fit.yieldStress.value << " Pa, n = " << fit.exponent.value << "\"";
+                    // A fit that could not be made (NaN, flow_curves says why) draws no curve.
+                    if (std::isfinite(fit.yieldStress.value) && std::isfinite(fit.consistency.value) && std::isfinite(fit.exponent.value))
+                        hb << ", \\\n       " << fit.yieldStress.value << " + " << fit.consistency.value << " * x**(" << fit.exponent.value
+                           << ") w l lt " << style << " t \"HB: σ_0 = " << fit.yieldStress.value << " Pa, n = " << fit.exponent.value << "\"";
                     const double b = logIntercept(points, fit.viscosityExponent.value);
-                    eta << ", \\\n       exp(" << b << ") * x**(" << fit.viscosityExponent.value << ") w l lt " << style
-                        << " t \"slope " << fit.viscosityExponent.value << " ± " << fit.viscosityExponent.error << "\"";
+                    if (std::isfinite(b) && std::isfinite(fit.viscosityExponent.value))
+                        eta << ", \\\n       exp(" << b << ") * x**(" << fit.viscosityExponent.value << ") w l lt " << style
+                            << " t \"slope " << fit.viscosityExponent.value << " ± " << fit.viscosityExponent.error << "\"";
                 }
             ++style;
         }

@@ -190,6 +190,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             erg.ratio = {jsonNumber(json, "ratio", file), jsonNumber(json, "ratio_err", file), "1", file + ":ratio"};
             std::smatch verdict;
             if (std::regex_search(json, verdict, std::regex("\"verdict\": \"([a-z]+)\""))) erg.verdict = verdict[1];
+            if (std::regex_search(json, verdict, std::regex("\"convergence\": \\{\\s*\"verdict\": \"([a-z ]+)\"")))
+                erg.convergence = verdict[1];
             const std::regex prefix("\\{\"fraction\": [-+0-9.eE]+, \"time\": ([-+0-9.eE]+), \"X_E_err\": (null|[-+0-9.eE]+)\\}");
             for (std::sregex_iterator it(json.begin(), json.end(), prefix), end; it != end; ++it) {
                 erg.xeTime.push_back(std::stod((*it)[1]));

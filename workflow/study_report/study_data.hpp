@@ -61,6 +61,7 @@ struct Parametric {
 /// One ergodicity comparison (compare's summary.json) and its shear run's error against time.
 struct Ergodicity {
     std::string rate, directory, shearPath, verdict;
+    std::string convergence; ///< compare's verdict on the annealing's convergence ("" when not checked)
     Measured compactivity, effective, ratio; ///< X_E, T_eff [J], X_E/T_eff
     std::vector<double> teffTime, teffRelativeError, xeTime, xeRelativeError;
 };
