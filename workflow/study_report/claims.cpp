@@ -138,6 +138,16 @@ Claim missing(const std::string& claim, const std::string& paper, const std::str
     return {claim, paper, "—", what, "inconclusive", "not in this study"};
 }
 
+/// "r = …: value ± error" at every rate of one (friction, φ).
+std::string valuesByRate(const StudyData& s, const std::string& friction, const std::string& phi, Measured GridPoint::*quantity)
+{
+    std::string out;
+    for (const GridPoint& p : s.grid)
+        if (p.friction == friction && p.phi == phi)
+            out += (out.empty() ? "" : ", ") + std::string("r = ") + p.rate + ": " + withError(p.*quantity);
+    return out;
+}
+
 /// How far the T_eff errors of one (friction, φ) are from 15%: their range, and the factor in run
 /// length that the largest needs at error ∝ t^(−1/2).
 std::string runLengthNeeded(const StudyData& s, const std::string& friction, const std::string& phi)
@@ -170,7 +180,8 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
             const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return p.effective; }, rates);
             Claim c{claim, paper, "", friction + " φ = " + phi + (rates.empty() ? "" : " (" + rates + ")"), "", ""};
             if (slope.points < 3) {
-                c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates" + runLengthNeeded(s, friction, phi);
+                c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates: " + valuesByRate(s, friction, phi, &GridPoint::effective) +
+                         runLengthNeeded(s, friction, phi);
                 c.verdict = "inconclusive";
                 c.statistic = "a slope needs T_eff with relative error below 50% at 3 rates or more";
             } else {
@@ -340,8 +351,10 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
                     "σ_0 = " + withError(y) + ", A = " + withError(f.consistency) + ", n = " + withError(f.exponent),
                     "flow_curves, " + f.friction + " φ = " + f.phi, "", ""};
             if (!ok) {
+                c.ours = "no fit; σ_xy: " + valuesByRate(s, f.friction, f.phi, &GridPoint::stress);
                 c.verdict = "inconclusive";
-                c.statistic = "no finite fit (flow_curves says why: not_measured_because)";
+                c.statistic = "the fit did not converge: σ_xy flatter than any power, σ_0 and A γ̇^n cannot be told apart "
+                              "(flow_curves: not_measured_because)";
             } else {
                 c.statistic = zText(y.value / y.error) + " of σ_0 against 0 (one-sided at 95%: z > 1.64)";
                 c.verdict = y.value / y.error > 1.64 ? "reproduced" : (y.value / y.error < -kZ95 ? "refuted" : "inconclusive");
