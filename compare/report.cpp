@@ -506,6 +506,9 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         }
         r << paragraph(v.str());
     }
+    // The answer first: the verdict, then the two figures it rests on, then the numbers.
+    r << figure("energy_curve", "E_final(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
+    r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of every annealed leaf");
     Table key({"quantity", "value", "standard error", "unit", "/(P d_L³)"});
     key.add({"T_eff (" + c.shear.front().effectiveTemperatureName + ")", show(c.effectiveTemperature), show(c.effectiveTemperatureError, 2), "J",
              show(c.effectiveTemperature / scale, 3)});
@@ -620,14 +623,15 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
     Table leaves({"leaf", "T* [J]", leafEnergy + " [J]", "end state", "inside the shear " + show(100.0 * c.distribution.coverage, 3) + "%"});
     for (const LeafVerdict& l : c.leaves)
         leaves.add({l.leaf.name, show(l.leaf.tStar), show(l.leaf.energyFinal, 6), l.leaf.endState, l.inside ? "inside" : "outside"});
-    r << leaves.text(html);
-    r << heading("Figures");
-    r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of every annealed leaf");
+    if (html)
+        r << "<details><summary>every leaf (" << c.leaves.size() << ")</summary>\n" << leaves.text(html) << "</details>\n";
+    else
+        r << leaves.text(html);
+    r << heading("More figures");
     r << figure("annealing_paths", "E as sampled against T_aux along every annealing path, with the shear distribution of the compared "
                                    "energy beside it on the same E axis (the paper's annealing figure)");
     r << figure("error_vs_time", "Relative standard errors of T_eff (shear_md's prefixes) and of X_E (the bootstrap on prefixes of "
                                  "the shear run) against simulated run time");
-    r << figure("energy_curve", "E_final(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
     r << heading("Inputs");
     std::ostringstream in;
     for (const ShearInput& s : c.shear) in << (html ? "<li>" : "- ") << "shear " << s.path << " (" << s.codeVersion << ")" << (html ? "</li>" : "") << "\n";

@@ -75,6 +75,12 @@ awk -v a="$inherent" -v b="$elastic" 'BEGIN { exit !(a > 0 && a <= b) }' \
 "$compare" --shear shear.h5 --anneal anneal.h5 --anneal-shorter anneal.h5 --target-strain 1 --target-seeds 8 \
     --out report3 --blocks 4 --bootstrap 200 > compare3.log 2> compare3.err || fail "compare with the checks failed: $(cat compare3.err)"
 grep -q 'Convergence in annealing length' report3/report.md || fail "no convergence section"
+# The page leads with its answer: the verdict, then a figure, before any table.
+first_img=$(grep -n '<img' report/index.html | head -1 | cut -d: -f1)
+first_table=$(grep -n '<table' report/index.html | head -1 | cut -d: -f1)
+first_verdict=$(grep -n 'Verdict: ' report/index.html | head -1 | cut -d: -f1)
+[ -n "$first_img" ] && [ -n "$first_table" ] && [ "$first_verdict" -le "$first_img" ] && [ "$first_img" -lt "$first_table" ] \
+    || fail "index.html does not open with the verdict and a figure before the first table (verdict line $first_verdict, img $first_img, table $first_table)"
 # The terminal's verdict line carries the caveat of the report's first line.
 grep '^verdict:' compare3.log | grep -q 'convergence of E(T\*) not established' \
     || fail "the terminal verdict lacks the report's caveat: $(grep '^verdict:' compare3.log)"
