@@ -75,6 +75,11 @@ check "claims.md holds >= 12 claims, each with a verdict ($claims rows, $badverd
 check "the page shows the claims before the figures" \
     '[ "$(grep -n "What the paper claims" "$report/index.html" | head -1 | cut -d: -f1)" -lt "$(grep -n "<h2>Figures" "$report/index.html" | head -1 | cut -d: -f1)" ]'
 
+# The per-run summary rebuilds the same claims table without any result file.
+mkdir -p "$work/no_results" && cp "$report/runs.tsv" "$report/manifest.tsv" "$work/no_results/"
+(cd "$work/no_results" && "$build/workflow/study_report/study_report" --study ci --manifest manifest.tsv --summary runs.tsv --out rebuilt > rebuilt.log 2>&1)
+check "claims.md rebuilt from runs.tsv alone equals the report's" diff -q "$report/claims.md" "$work/no_results/rebuilt/claims.md"
+
 # Only missing or outdated outputs rerun.
 "${smk[@]}" -n > "$work/dry.log" 2>&1
 check "a second run has nothing to do" grep -q "Nothing to be done" "$work/dry.log"

@@ -2,6 +2,8 @@
 /// study_report: the paper's figures and the table of fitted numbers from the workflow's result
 /// files (listed by the manifest the report rule writes), into one directory with index.html.
 ///   study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR
+///   study_report --study NAME --manifest manifest.tsv --summary runs.tsv --out DIR   (claims.md alone,
+///   from the per-run summary of workflow/scripts/summarize, without the result files)
 #include "figures.hpp"
 #include "manifest.hpp"
 #include "study_data.hpp"
@@ -17,8 +19,10 @@
 
 int main(int argc, char** argv)
 {
-    std::string studyName, manifestPath, parametricPath, outDir;
-    const char* usage = "usage: study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR [--help] [--version]\n";
+    std::string studyName, manifestPath, parametricPath, summaryPath, outDir;
+    const char* usage = "usage: study_report --study NAME --manifest manifest.tsv --parametric RUN.h5 --out DIR [--help] [--version]\n"
+                        "       study_report --study NAME --manifest manifest.tsv --summary runs.tsv --out DIR\n"
+                        "         (claims.md alone, from workflow/scripts/summarize's per-run summary, without the result files)\n";
     try {
         for (int a = 1; a < argc; ++a) {
             const std::string arg = argv[a];
@@ -35,16 +39,26 @@ int main(int argc, char** argv)
             if (arg == "--study") studyName = value;
             else if (arg == "--manifest") manifestPath = value;
             else if (arg == "--parametric") parametricPath = value;
+            else if (arg == "--summary") summaryPath = value;
             else if (arg == "--out") outDir = value;
             else throw core::InputError("unknown option '" + arg + "'");
         }
-        if (studyName.empty() || manifestPath.empty() || parametricPath.empty() || outDir.empty())
-            throw core::InputError(std::string("--study, --manifest, --parametric and --out are all needed; ") + usage);
+        if (studyName.empty() || manifestPath.empty() || (parametricPath.empty() == summaryPath.empty()) || outDir.empty())
+            throw core::InputError(std::string("--study, --manifest, --out and one of --parametric, --summary are needed; ") + usage);
         while (outDir.size() > 1 && outDir.back() == '/') outDir.pop_back();
         const std::filesystem::path parent = std::filesystem::absolute(outDir).parent_path();
         if (!std::filesystem::is_directory(parent)) throw core::InputError("the parent of --out, '" + parent.string() + "', does not exist");
 
         const auto manifest = study::readManifest(manifestPath);
+        if (!summaryPath.empty()) {
+            const study::Summary summary(summaryPath);
+            const auto claims = study::evaluateClaims(study::gatherStudy(manifest, "", &summary));
+            std::filesystem::create_directories(outDir);
+            study::writeClaimsMarkdown(claims, studyName, outDir + "/claims.md");
+            std::cout << "study_report: " << claims.size() << " claims from the summary " << summaryPath << "\n"
+                      << "report: " << outDir << "/claims.md\n";
+            return 0;
+        }
         const study::StudyData data = study::gatherStudy(manifest, parametricPath);
         // Written to DIR.tmp and renamed when complete, so a half-written report never looks done.
         const std::string tmp = outDir + ".tmp";

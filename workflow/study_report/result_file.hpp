@@ -5,7 +5,11 @@
 
 #include "core/io/h5_file.hpp"
 
+#include <cmath>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace study {
@@ -16,13 +20,36 @@ struct Measured {
     std::string unit, source;
 };
 
-/// One HDF5 result file opened read-only.
+/// The study's per-run summary (workflow/scripts/summarize, a TSV of file, dataset, value, error,
+/// unit): the numbers of every result file without the file.
+class Summary {
+public:
+    struct Entry {
+        std::string value, unit;
+        double error = NAN;
+    };
+    /// @throws core::InputError when the file is missing or not such a summary
+    explicit Summary(const std::string& path);
+    const std::string& path() const { return path_; }
+    /// The entry of `dataset` of the result file `file` (a manifest path: matched on its part below
+    /// the results directory), or nullptr.
+    const Entry* find(const std::string& file, const std::string& dataset) const;
+
+private:
+    std::string path_;
+    std::map<std::pair<std::string, std::string>, Entry> entries_;
+};
+
+/// One result file: an HDF5 file opened read-only, or its lines of a Summary (scalars and
+/// configuration only; its curves are not in a summary).
 class ResultFile {
 public:
     /// @throws core::InputError when the file is missing or not HDF5
     explicit ResultFile(const std::string& path);
+    /// The file's numbers from `summary` (which must outlive this object).
+    ResultFile(const std::string& path, const Summary& summary);
     const std::string& path() const { return path_; }
-    bool has(const std::string& dataset) const { return file_.hasObject(dataset); }
+    bool has(const std::string& dataset) const { return summary_ ? summary_->find(path_, dataset) != nullptr : file_->hasObject(dataset); }
     /// A scalar dataset and its `<name>_err` sibling (NaN error when there is none).
     /// @throws core::InputError naming the file and the dataset when it is missing
     Measured scalar(const std::string& dataset) const;
@@ -34,7 +61,8 @@ public:
 
 private:
     std::string path_;
-    core::io::H5File file_;
+    std::optional<core::io::H5File> file_;
+    const Summary* summary_ = nullptr;
 };
 
 } // namespace study

@@ -59,9 +59,10 @@ void addRow(StudyData& s, const std::string& quantity, const std::string& fricti
 
 } // namespace
 
-StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath)
+StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath, const Summary* summary)
 {
     StudyData s;
+    const auto open = [&](const std::string& path) { return summary ? ResultFile(path, *summary) : ResultFile(path); };
     // Grid: the unperturbed runs (F0) give D_z, sigma_xy, T_K; each probe force its own chi_z,
     // T_eff. Several seeds of a point are pooled by inverse-variance weights.
     using Key = std::tuple<std::string, std::string, std::string>;
@@ -76,7 +77,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     for (const ManifestEntry& e : manifest) {
         if (e.kind != "shear") continue;
         const Key key{e.friction, e.phi, e.rate};
-        const ResultFile f(e.path);
+        const ResultFile f = open(e.path);
         if (!runs.count(key)) order.push_back(key);
         Runs& r = runs[key];
         const std::string label = " (seed " + e.seed + ")";
@@ -144,7 +145,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
 
     for (const ManifestEntry& e : manifest) {
         if (e.kind == "flow") {
-            const ResultFile f(e.path);
+            const ResultFile f = open(e.path);
             FlowFit fit{e.friction, e.phi, f.scalar("/fits/herschel_bulkley/sigma_0"), f.scalar("/fits/herschel_bulkley/A"),
                         f.scalar("/fits/herschel_bulkley/n"), f.scalar("/fits/eta_over_sqrt_TK/exponent"),
                         f.scalar("/fits/T_K/exponent")};
@@ -154,8 +155,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             addRow(s, "exponent of eta/T_K^(1/2) (-alpha)", e.friction, e.phi, "all", "all", fit.viscosityExponent);
             addRow(s, "exponent of T_K", e.friction, e.phi, "all", "all", fit.kineticExponent);
             s.flows.push_back(fit);
-        } else if (e.kind == "scan") {
-            const ResultFile f(e.path);
+        } else if (e.kind == "scan" && !summary) { // its curves are not in a summary
+            const ResultFile f = open(e.path);
             Scan scan{e.friction, e.phi, e.rate, e.path, f.values("/linear_response/mobility/force"),
                       f.values("/linear_response/mobility/response"), f.values("/linear_response/mobility/response_err"),
                       f.values("/linear_response/mobility/accepted"), {}};
@@ -167,9 +168,10 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
                    f.scalar("/results/linear_response/mobility_largest_linear_force"));
             s.scans.push_back(scan);
         } else if (e.kind == "isf") {
-            const ResultFile f(e.path);
-            IsfRun run{e.friction, e.phi, e.rate, e.path, f.values("/curves/all/fs_k"), f.values("/curves/all/chi_k"),
-                       f.values("/curves/all/chi_k_err"), f.scalar("/results/all/T_eff_isf"),
+            const ResultFile f = open(e.path);
+            const auto curve = [&](const char* name) { return summary ? std::vector<double>{} : f.values(name); };
+            IsfRun run{e.friction, e.phi, e.rate, e.path, curve("/curves/all/fs_k"), curve("/curves/all/chi_k"),
+                       curve("/curves/all/chi_k_err"), f.scalar("/results/all/T_eff_isf"),
                        f.scalar("/results/all/T_eff_switch_on")};
             addRow(s, "T_eff ISF route", e.friction, e.phi, e.rate, "all", run.isfTemperature);
             addRow(s, "T_eff Einstein switch-on", e.friction, e.phi, e.rate, "all", run.einsteinTemperature);
@@ -183,6 +185,23 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             Ergodicity erg;
             erg.rate = e.rate;
             erg.directory = e.path;
+            if (summary) {
+                const ResultFile f = open(e.path);
+                erg.compactivity = f.scalar("X_E");
+                erg.effective = f.scalar("T_eff");
+                erg.ratio = f.scalar("ratio");
+                const auto word = [&](const char* name) {
+                    const Summary::Entry* entry = summary->find(e.path, name);
+                    return entry ? entry->value : std::string();
+                };
+                erg.verdict = word("verdict");
+                erg.convergence = word("convergence");
+                addRow(s, "X_E (compactivity)", "frictionless", "0.66 (N = 200)", e.rate, "all", erg.compactivity);
+                addRow(s, "T_eff (ergodicity shear run)", "frictionless", "0.66 (N = 200)", e.rate, "all", erg.effective);
+                addRow(s, "X_E/T_eff", "frictionless", "0.66 (N = 200)", e.rate, "all", erg.ratio);
+                s.ergodicity.push_back(erg);
+                continue;
+            }
             const std::string json = readText(e.path + "/summary.json");
             const std::string file = e.path + "/summary.json";
             erg.compactivity = {jsonNumber(json, "X_E", file), jsonNumber(json, "X_E_err", file), "J", file + ":X_E"};
@@ -203,13 +222,15 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             s.ergodicity.push_back(erg);
         }
     }
+    // A summary holds the numbers, not the curves of the figures: the gathering ends here.
+    if (summary) return s;
     // The ergodicity runs' T_eff error against simulated time (shear_md's prefixes).
     for (const ManifestEntry& e : manifest) {
         if (e.kind != "emulsion") continue;
         for (Ergodicity& erg : s.ergodicity) {
             if (erg.rate != e.rate) continue;
             erg.shearPath = e.path;
-            const ResultFile f(e.path);
+            const ResultFile f = open(e.path);
             erg.teffTime = f.values("/results/error_vs_time/time");
             const std::vector<double> value = f.values("/results/error_vs_time/T_eff"), error = f.values("/results/error_vs_time/T_eff_err");
             for (std::size_t i = 0; i < value.size(); ++i) erg.teffRelativeError.push_back(error[i] / value[i]);

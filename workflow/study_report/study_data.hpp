@@ -83,7 +83,10 @@ struct StudyData {
 };
 
 /// Reads every file of the manifest; the parametric figure uses the forced run `parametricPath`.
+/// With `summary`, the numbers come from it instead of the files (no curves: no scans, no
+/// parametric run, no error-against-time series; enough for the claims table).
 /// @throws core::InputError naming the file and dataset when a result is missing
-StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath);
+StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath,
+                      const Summary* summary = nullptr);
 
 } // namespace study
