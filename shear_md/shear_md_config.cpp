@@ -70,13 +70,6 @@ const core::run::KeySpec& keyOf(const std::string& name) { return core::run::key
 
 std::string helpText(const char* name, const char* what) { return core::run::helpText(keyTable(), name, what); }
 
-std::string shortNumber(double x)
-{
-    std::ostringstream out;
-    out << x;
-    return out.str();
-}
-
 void require(bool ok, const char* key, double value) { core::requireInRange(ok, key, value, keyOf(key).allowed); }
 
 } // namespace
@@ -155,7 +148,7 @@ double preparationFriction(const ShearMdConfig& c)
     }
     if (used != c.preparationFrictionKey.size() || !(mu >= 0.0 && mu <= c.material.friction))
         throw core::InputError("prepare.friction = '" + c.preparationFrictionKey + "' with contact.friction = " +
-                               shortNumber(c.material.friction) + "; allowed: " + keyOf("prepare.friction").allowed);
+                               core::run::asWritten(c.material.friction) + "; allowed: " + keyOf("prepare.friction").allowed);
     return mu;
 }
 

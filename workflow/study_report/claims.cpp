@@ -125,11 +125,7 @@ std::vector<std::string> phisOf(const StudyData& s, const std::string& friction)
 {
     std::vector<std::string> out;
     for (const GridPoint& p : s.grid)
-        if (p.friction == friction && (out.empty() || out.back() != p.phi)) {
-            bool seen = false;
-            for (const std::string& q : out) seen = seen || q == p.phi;
-            if (!seen) out.push_back(p.phi);
-        }
+        if (p.friction == friction && std::find(out.begin(), out.end(), p.phi) == out.end()) out.push_back(p.phi);
     return out;
 }
 
