@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # Checks README.md and docs/**/*.md: every command of a ```sh, ```bash or ```console block either
 # runs (exit code 0 within 60 s) or is listed in docs/commands-checked-by-hand.txt, and every
-# relative Markdown link or image resolves to an existing file.
+# relative Markdown link or image resolves to an existing file (and a #fragment into a Markdown page
+# to one of its headings).
 #   check_docs.sh <source-dir> <build-dir>
 # Commands: trailing "# comments" are stripped, "\" continuations joined, blank and comment-only
 # lines skipped, whitespace collapsed; in console blocks only "$ " lines are commands. The commands
@@ -96,6 +97,11 @@ mkdir -p "$base"
 tar -C "$src" --exclude=./.git --exclude='./build*' --exclude=./runs --exclude=./results --exclude=./.snakemake \
     -cf - . | tar -C "$base" -xf - || fail "could not copy the source tree"
 
+slugsOf() {  # FILE -> the GitHub anchors of its headings (lower case, punctuation dropped, spaces to -)
+    awk '/^[[:space:]]*```/ { inBlock = !inBlock; next } !inBlock && /^#+[[:space:]]/' "$1" \
+        | LC_ALL=C.UTF-8 sed -E 's/^#+[[:space:]]+//; s/[[:space:]]+$//; s/.*/\L&/; s/[^[:alnum:] _-]//g; s/ /-/g'
+}
+
 rewrite() {  # build/ and build-ci/ at the start of a word -> the build directory
     sed -E "s#(^|[[:space:]=\"'(;|&])(build|build-ci)/#\\1${build//#/\\#}/#g"
 }
@@ -144,7 +150,12 @@ for doc in "${docs[@]}"; do
         path=${target%%#*}
         path=${path%%\?*}
         if [ -e "$docDir/$path" ]; then
-            :
+            # a #fragment into a Markdown page must name one of its headings (GitHub's slugs)
+            fragment=${target#*#}
+            if [ "$fragment" != "$target" ] && [ -n "$fragment" ] && [[ "$path" == *.md ]] \
+                && ! slugsOf "$docDir/$path" | grep -qxF -- "$fragment"; then
+                fail "$doc: link to $target: no heading with anchor #$fragment in $(realpath -m --relative-to="$src" "$docDir/$path")"
+            fi
         else
             fail "$doc: link to $target: no file $(realpath -m --relative-to="$src" "$docDir/$path")"
         fi
