@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// The convergence of a per-trunk curve E(T) between two protocols (issue 12, item 5): per-T
+/// The convergence of a per-trunk curve E(T) between two protocols: per-T
 /// differences with errors from the trunk scatter, a global statistic calibrated by resampling
 /// whole trunks, and the rule "converged when two protocols ≥ 4× apart in cost agree within 2σ at
 /// every T, and heating agrees with cooling".

@@ -26,7 +26,7 @@ enum class EnergyKind { Inherent, Elastic };
 /// "inherent" or "elastic".
 const char* nameOf(EnergyKind kind);
 
-/// What compare takes from one shear_md output (README "shear_md", results contract).
+/// What compare takes from one shear_md output (docs/shear_md.md, docs/results-format.md).
 struct ShearInput {
     std::string path;
     std::string codeVersion;

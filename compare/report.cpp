@@ -541,7 +541,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
                        "at every T* (no T_aux → 0 limit). Sampler: replica exchange (parallel tempering) of canonical BAOAB "
                        "Langevin runs on E at a ladder of T* (replica_exchange, canonical mode), every sample quenched by FIRE to "
                        "its minimum; exact for the canonical measure at each rung, checked against closed forms and the enumerated "
-                       "small system (README). Each trunk below is one stretch of time of one run (all rungs), so the errors and "
+                       "small system (docs/ergodicity-test.md). Each trunk below is one stretch of time of one run (all rungs), so the errors and "
                        "the convergence tests come from independent blocks. The Makse–Kurchan annealing, the paper's method, is "
                        "reported beside it (paper-method/), with the classification of its end states.");
     } else {

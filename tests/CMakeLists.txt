@@ -149,7 +149,7 @@ add_test(NAME cli.compare_ensemble
                  $<TARGET_FILE:compare> ${CMAKE_CURRENT_BINARY_DIR}/cli_compare_ensemble)
 set_tests_properties(cli.compare_inputs cli.compare_ensemble PROPERTIES LABELS cli TIMEOUT 300)
 
-# workflow: the study as a Snakemake workflow (issue 7) — the CI study end to end with the local
+# workflow: the study as a Snakemake workflow — the CI study end to end with the local
 # profile, the paper study's dry run (job counts, resource requests), and the CI study through the
 # SLURM profile on a single-node SLURM started by scripts/local-slurm (needs root).
 add_test(NAME workflow.ci_study
@@ -162,7 +162,20 @@ add_test(NAME workflow.slurm_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/slurm_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/workflow_slurm)
 add_test(NAME workflow.assertions_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/assertions_selftest.sh)
-set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study workflow.assertions_selftest PROPERTIES LABELS workflow TIMEOUT 600)
+# The ergodicity study through scripts/run-study (stages, verdicts, resume after a kill -9).
+add_test(NAME workflow.ergodicity_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/ergodicity_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_ergodicity)
+set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study workflow.assertions_selftest
+                     workflow.ergodicity_study PROPERTIES LABELS workflow TIMEOUT 600)
+# Both Snakemake studies take the repository's .snakemake lock: never at the same time.
+set_tests_properties(workflow.ci_study workflow.slurm_study workflow.ergodicity_study PROPERTIES RESOURCE_LOCK snakemake)
+
+# docs: every command in a fenced block of README.md and docs/ runs (or is listed as checked by
+# hand in docs/commands-checked-by-hand.txt), and every relative link resolves.
+add_test(NAME docs.check
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(docs.check PROPERTIES LABELS cli TIMEOUT 120)
 
 # cli: enumerate_stationary — bad inputs (exit code 2, message, no output).
 add_test(NAME cli.enumerate_bad_inputs

@@ -1,6 +1,6 @@
 # Measured costs behind the resource requests of workflow/Snakefile (runtime [min], mem_mb);
 # read before the study's --configfile, which may override any key. Measured on this project's
-# 2 shared cores (README "workflow", "Resource requests").
+# 2 shared cores (docs/workflow.md, "Resource requests").
 cost:
   # shear MD per particle and step of the main run (replicas are counted as extra strain below):
   # measured with both cores busy (two shear_md runs side by side, N = 1000, phi = 0.6623, probe
@@ -9,7 +9,7 @@ cost:
   ns_per_particle_step: {frictionless: 90, frictional: 180}
   # steps per unit strain at I = 1 (steps per strain = this / I), from 1/(rate dt) of 64-sphere
   # packings sheared at I = 1e-2 (unjammed frictionless states: rate from reference_pressure,
-  # an upper estimate); 306 for frictional 0.6623 agrees with the README's 3.1e5 at I = 1e-3
+  # an upper estimate); 306 for frictional 0.6623 agrees with the 3.1e5 of docs/workflow.md at I = 1e-3
   steps_per_strain_at_I1:
     frictional:   {"0.5999": 664, "0.6104": 536, "0.6318": 400, "0.6428": 358, "0.6623": 306, "0.7251": 218}
     frictionless: {"0.5999": 1000, "0.6104": 1000, "0.6318": 2467, "0.6428": 970, "0.6623": 837, "0.7251": 320}
@@ -18,7 +18,10 @@ cost:
   # a 1000-sphere preparation: 16-24 s above phi = 0.6428 (default study); the expanded states
   # take up to 10x longer (64 spheres: 6.5 s at frictional 0.5999 against 0.66 s at 0.6623)
   prepare_s: 240
-  anneal_s_per_million_steps: 45   # edwards_anneal, N = 200, both cores busy (default study: 33 s; README: 21-80 s)
+  # replica_exchange, N = 200, per replica-step with its quenches, both cores busy (default
+  # ergodicity study: 282 s hot start, 331 s its 4x shorter twin, with more quenches per step)
+  ensemble_s_per_million_replica_steps: 350
+  anneal_s_per_million_steps: 45   # edwards_anneal, N = 200, both cores busy (default study: 33 s; docs/edwards_anneal.md: 21-80 s)
   # classification of one leaf's end state (Newton on E, the Hessian of E_J by finite differences
   # of H: dense, ~N^3), N = 200, both cores busy: 9.3 s in the CI study on the local SLURM (6 leaves,
   # 56.6 s for 18000 steps), 7 s in the default study (28 leaves, 428 s for 8.5e6 steps)

@@ -36,7 +36,7 @@ emulsion:                    # the 200-particle emulsion of the ergodicity test
   scene: data/scenes/emulsion_N200_phi0.66.ini
   particles: 200
   rate: ["5e-4"]             # I = 5e-3: <E> inside the range of the CI ladder's E_final
-  probe_force: "0.04"        # units of P d_L^2 (0.01 N at P = 2.5e7 Pa, as scripts/run-study)
+  probe_force: "0.04"        # units of P d_L^2 (0.01 N at P = 2.5e7 Pa, as data/studies/ergodicity.yaml)
   strain: 0.3
   samples: 1000
   inherent_every: 50         # 20 quenches: the compare control runs too

@@ -1,4 +1,4 @@
-# The paper's claims, each tested (README "What the paper claims and what we find"): the smallest
+# The paper's claims, each tested (docs/paper-claims.md): the smallest
 # sweep with honest errors that fits in about 2 hours on 2 cores (workflow/scripts/core-hours).
 # Four phi across jamming, both frictions, four rates over 2.5 decades of inertial number
 # (I = 3e-4 ... 1e-1), the unperturbed run and two probe forces at each point (T_eff = D/chi),

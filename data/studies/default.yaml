@@ -1,7 +1,8 @@
 # The default study (minutes on 2 cores): the paper's N = 1000 packings at the two densest phi,
 # frictional and frictionless, four of the paper's fastest rates, the unperturbed run and two
-# probe forces at each, one linear-response scan, one ISF run, and the ergodicity test of
-# scripts/run-study (the 200-particle emulsion, its T* ladder, compare) on the same workflow.
+# probe forces at each, one linear-response scan, one ISF run, and the paper's method of the
+# ergodicity test (the 200-particle emulsion, its Makse-Kurchan T* ladder, compare). The test on
+# the inherent-structure ensemble is its own study: data/studies/ergodicity.yaml (scripts/run-study).
 # Run: snakemake --profile workflow/profiles/local --configfile data/studies/default.yaml
 # Quote every sweep value: they become paths (YAML 0.50 would be the path phi0.5).
 study: default
@@ -13,7 +14,7 @@ grid:
   friction: [frictional, frictionless]
   phi: ["0.6623", "0.7251"]
   rate: ["1e-2", "5e-3", "1e-3", "5e-4"]   # the paper's r; I = 10 r
-  force: ["0.01", "0.03"]    # probe forces in units of P d_L^2 (the linear range of the README's scans)
+  force: ["0.01", "0.03"]    # probe forces in units of P d_L^2 (the linear range of the scans in docs/validation.md)
   particles: null            # the scenes' N = 1000
   strain: 1
   samples: 1000
@@ -34,7 +35,7 @@ isf:
   strain: 1
   samples: 1000
 
-emulsion:                    # scripts/run-study's data/studies/ergodicity_N200.ini
+emulsion:                    # the system of data/studies/ergodicity.yaml
   scene: data/scenes/emulsion_N200_phi0.66.ini
   particles: 200
   rate: ["1e-4"]             # I = 1e-3
@@ -44,7 +45,7 @@ emulsion:                    # scripts/run-study's data/studies/ergodicity_N200.
   inherent_every: 20         # quenches to the inherent structures, the compare control
 
 anneal:
-  # scripts/run-study's cooling ladder and its 4x shorter twin (tools/cooling_ladder.sh)
+  # the cooling ladder of data/studies/ergodicity.yaml and its 4x shorter twin (tools/cooling_ladder.sh)
   schedules: {ladder: data/schedules/cooling_ladder.ini, shorter: data/schedules/cooling_ladder_shorter.ini}
 compare:
   anneal: [ladder]

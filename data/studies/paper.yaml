@@ -2,7 +2,7 @@
 # each with an unperturbed run and five probe forces; a linear-response scan at every grid point;
 # ISF runs at every phi and friction at r = 1e-4; the 200-particle emulsion at all nine rates
 # with the ergodicity test at each; the annealing tree (paper.ini) and the T* ladder.
-# Core-hours: README "workflow" (snakemake -n with this file lists every job and its request).
+# Core-hours: docs/workflow.md (snakemake -n with this file lists every job and its request).
 # Run: snakemake --profile workflow/profiles/slurm --configfile data/studies/paper.yaml
 study: paper
 results: results/paper
@@ -57,7 +57,7 @@ emulsion:
   inherent_every: 20
 
 anneal:
-  # the annealing tree and scripts/run-study --paper's cooling ladder with its 4x shorter twin
+  # the annealing tree and the cooling ladder of data/studies/ergodicity_paper.yaml with its 4x shorter twin
   # (data/schedules/); re-point by editing these paths
   schedules: {tree: data/schedules/paper.ini, ladder: data/schedules/cooling_ladder_paper.ini,
               shorter: data/schedules/cooling_ladder_paper_shorter.ini}

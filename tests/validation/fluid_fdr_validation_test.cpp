@@ -2,7 +2,7 @@
 /// The slower, tighter twin of tests/physics/fdr_fluid_test.cpp (CTest label validation; CI does
 /// not run it): enough realisations for σ(T_eff)/T ≤ 3% on both routes, a 3σ bound with nothing
 /// added, so a non-linear or discretisation bias of T_eff above ~9% fails. The numbers it prints
-/// are the ones the README quotes. Last measured (2 shared cores, 41 min): at rest T_eff/T =
+/// are the ones docs/validation.md quotes. Last measured (2 shared cores, 41 min): at rest T_eff/T =
 /// 1.005 ± 0.024 (mobility) and 0.984 ± 0.025 (ISF), 2Tχ_k = 1 − F_s within 0.73 allowed
 /// deviations, MSD f/(2T AD) = 1.0082 ± 0.0010 at 1e-8 s (which set the 1% time-step allowance);
 /// sheared T_eff/T = 1.013 ± 0.028, within 0.92 allowed deviations.

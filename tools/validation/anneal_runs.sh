@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The edwards_anneal runs behind the README numbers: the paper's tree (paper.ini), the same tree
+# The edwards_anneal runs behind the numbers of docs/edwards_anneal.md: the paper's tree (paper.ini), the same tree
 # with a hot auxiliary bath (paper_hot.ini) and the T* ladder (tstar_ladder.ini), each followed
 # by its E_final(T*) table. About 5 + 3 + 10 min on one free core (21-23 s per 1e6 steps).
 #   tools/validation/anneal_runs.sh [build-dir] [work-dir]

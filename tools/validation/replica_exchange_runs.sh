@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The replica-exchange measurements on the default 200-sphere system (outside CTest; ~15-30 min
-# on 2 shared cores): the packing as scripts/run-study prepares it, the inherent-structure
+# on 2 shared cores): the packing as data/studies/ergodicity.yaml prepares it, the inherent-structure
 # ensemble <E_IS>(T), <E>(T) on a 17-rung ladder T = 60 ... 240 E_prep/N from the packing (cold,
 # seeds 1 and 2) and from the top rung (hot, seed 3), and today's sampler (edwards_anneal) on one
 # held segment (T* = 10, T_aux = 1) for the autocorrelation times of E and E_J.

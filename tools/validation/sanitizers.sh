@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # The unit and cli labels under AddressSanitizer + UBSan (preset `sanitize`: -O1 -g, a UBSan
 # finding stops the process, so the test fails). Not in CI: the build and the run together take
-# longer than CI's budget on 2 cores (measured times in docs/validation.md / README).
+# longer than CI's budget on 2 cores (measured times in docs/validation.md).
 #   tools/validation/sanitizers.sh [jobs]
 set -euo pipefail
 cd "$(dirname "$0")/../.."

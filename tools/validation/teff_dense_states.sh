@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Issue 4's "done when" runs: T_eff of large and small particles, by the Einstein route (switch-on
+# The dense-state validation runs (docs/validation.md): T_eff of large and small particles, by the Einstein route (switch-on
 # mobility after a linear-response scan) and by the ISF route, in the paper's dense frictionless
 # packing (phi = 0.7251) and its frictional one (phi = 0.6623), N = 1000, at I = 1e-3.
 #   tools/validation/teff_dense_states.sh [build-dir] [out-dir]      (about 15 minutes on 2 cores)

@@ -1,6 +1,6 @@
 # SLURM through Snakemake 7's generic cluster mode: one sbatch per job (or per group of short
 # jobs), status from status (scontrol/sacct), cancel with scancel. Chosen over 7.21's built-in
-# --slurm, whose status polling is clamped to 3 checks per 100 s (README "workflow").
+# --slurm, whose status polling is clamped to 3 checks per 100 s (docs/workflow.md).
 # The rules' resources become the request: runtime [min] -> --time, mem_mb -> --mem, threads -> -c.
 # Site settings: the partition below (default-resources), and an account if the site needs one
 # (add --account=... to the sbatch line). Export USER if the environment lacks it.

@@ -54,7 +54,7 @@ struct AnnealingSchedule {
     const PathSpec& path(const std::string& name) const;
 };
 
-/// Parses a schedule (format in README, `data/schedules/`): `[schedule]` keys, then one
+/// Parses a schedule (format in docs/edwards_anneal.md, `data/schedules/`): `[schedule]` keys, then one
 /// `[path NAME]` section per path with `parent`, `seed` and one `segment = steps=N T_star=…
 /// T_aux=… ramp=…` line per segment. A value `x` holds, `x->y` ramps, `->y` ramps from the
 /// current value; an omitted temperature is held at its current value.

@@ -9,7 +9,7 @@
 
 namespace core::run {
 
-/// Writes a scalar result with its unit and standard error (results contract of the README).
+/// Writes a scalar result with its unit and standard error (results contract: docs/results-format.md).
 inline void writeResult(core::io::H5File& file, const std::string& name, double value, double error,
                         const std::string& unit, const std::string& description)
 {

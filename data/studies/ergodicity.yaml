@@ -1,0 +1,51 @@
+# The default ergodicity study (scripts/run-study; about 8 minutes on 2 cores from a clean clone):
+# the 200-particle frictionless emulsion at phi = 0.66 (data/scenes/emulsion_N200_phi0.66.ini for
+# the packing and the shear; edwards_anneal's defaults for the paper's method), every run from
+# the same prepared packing. The stages: prepare; shear with the Einstein probe for T_eff, the
+# energy series and its inherent structures; the inherent-structure ensemble by replica exchange
+# (the measure the test uses: a run from a hot start, the same 4x shorter, a run from the cold
+# packing); the Makse-Kurchan cooling ladder of T* (the paper's method); compare both.
+# Run: snakemake --profile workflow/profiles/local --configfile data/studies/ergodicity.yaml -j 2
+# The paper-length study: data/studies/ergodicity_paper.yaml.
+study: ergodicity
+results: results/ergodicity
+build: build-ci
+
+ergodicity:
+  scene: data/scenes/emulsion_N200_phi0.66.ini
+  particles: 200             # the scene's N (resource requests only)
+  shear:
+    strain: 1
+    samples: 4000
+    probe_force: 0.01        # Einstein route: permanent probe force [N] (f/(P d_L^2) = 0.04 for P = 2.6e7 Pa)
+    max_lag: 0               # longest lag of the MSD and AD fits [s] (0: a sixteenth of the run, 6.3e-5 s here)
+    inherent_every: 20       # observations between quenches to the inherent structure (200 quenches)
+  ensemble:
+    # replica_exchange, canonical mode: 9 rungs T = 60 ... 120 (units of E/N of the prepared
+    # packing, ratio 1.09: neighbour acceptance 0.2-0.4), which bracket the shear's <E_inherent>
+    # (the crossing lies near T = 100); quenched every quench_every steps; the production cut
+    # into `blocks` blocks, the independent trunks of the errors and of the convergence tests
+    temperatures: [60, 65.43, 71.35, 77.81, 84.85, 92.53, 100.9, 110, 120]
+    steps: 30000
+    swap_every: 50
+    sample_every: 50
+    quench_every: 1500
+    shorter_steps: 7500      # the cheaper protocol of the convergence test: 4x fewer steps,
+    shorter_quench_every: 300  # quenched as often per run
+    hot_steps: 5000          # steps of every replica at the top rung before a hot start
+    hot_seeds: [1]           # runs from a hot start (the estimate; each with its 4x shorter twin)
+    cold_seeds: [2]          # runs from the cold packing (the hysteresis test)
+    blocks: 8
+  paper_method:
+    # A Makse-Kurchan cooling ladder of T* (written by tools/cooling_ladder.sh; its header holds
+    # the arguments): per seed a trunk at T_aux = 1 cooled through T* = 100 30 10 3 1 0.3 0.1
+    # (units of E/N of the prepared packing), a leaf at every rung annealing T_aux to 1e-12. Its
+    # heating twin (data/schedules/heating_ladder.ini, the hysteresis test) doubles the study's
+    # annealing time and is left out here (null); the paper-length study runs it.
+    schedule: data/schedules/cooling_ladder.ini
+    heating_schedule: null
+  compare:
+    discard: 0.2
+    bootstrap: 2000
+    target_strain: 10        # the error bars are extrapolated to the paper-length study
+    target_seeds: 10

@@ -1,0 +1,277 @@
+# SPDX-License-Identifier: MIT
+# The paper's study over a grid (included by workflow/Snakefile when the study has a `grid`):
+# the sheared N = 1000 packings at every (friction, phi, rate, probe force), the linear-response
+# scans, the ISF runs, the flow curves, the 200-particle emulsion with the paper's Makse-Kurchan
+# annealing at every emulsion rate, and the study report with the claims table.
+def texts(values, key):
+    """The sweep values as the strings that go into paths (YAML 0.50 would become '0.5')."""
+    if not isinstance(values, list) or not values:
+        raise ValueError(f"study config: '{key}' must be a non-empty list of quoted values")
+    for v in values:
+        if not isinstance(v, str):
+            raise ValueError(f"study config: '{key}' holds {v!r}; quote every value (\"{v}\")")
+    return values
+
+
+G, SCAN, ISF, EMU, ANN, CMP = (config[k] for k in ("grid", "scan", "isf", "emulsion", "anneal", "compare"))
+FRICTION = texts(G["friction"], "grid.friction")
+PHI = texts(G["phi"], "grid.phi")
+RATE = texts(G["rate"], "grid.rate")
+FORCE = ["0"] + texts(G["force"], "grid.force")        # F0: the unperturbed run (D_z, stress, T_K)
+SEED = texts(config["seeds"], "seeds")
+for f in FRICTION:
+    if f not in ("frictional", "frictionless"):
+        raise ValueError(f"study config: grid.friction holds '{f}'; allowed: frictional, frictionless")
+if len(RATE) < 4:
+    raise ValueError("study config: grid.rate needs at least 4 rates (the Herschel-Bulkley fit of flow_curves)")
+
+
+def scene(friction, phi):
+    path = f"data/scenes/paper_{friction}_phi{phi}.ini"
+    if not os.path.isfile(path):
+        raise ValueError(f"study config: no scene {path} for friction={friction}, phi={phi}")
+    return path
+
+
+def inertial(rate):
+    """The reading of the paper's rates (docs/engine.md): I = 10 r."""
+    return 10.0 * float(rate)
+
+
+def points(section, key):
+    """(friction, phi, rate) triples of a section: every grid point, or an explicit list."""
+    chosen = section.get(key, "grid")
+    if chosen == "grid":
+        return [(f, p, r) for f in FRICTION for p in PHI for r in RATE]
+    return [(q["friction"], str(q["phi"]), str(q["rate"])) for q in chosen]
+
+
+def strain_of(section, rate):
+    s = section["strain"]
+    return float(s[rate]) if isinstance(s, dict) else float(s)
+
+
+# Run time [min] requested from a scheduler, from the measured cost of the shear MD
+# (docs/workflow.md, bench/measurement_cost): steps = strain * steps_per_strain_at_I1 / I, each costing
+# ns_per_particle_step * N, replicas (switch-on, ISF, scan) as extra strain of the same system;
+# times the safety factor (the cost per step varies with phi and with the other jobs on a node).
+def steps_per_strain(friction, phi, rate):
+    table = COST["steps_per_strain_at_I1"]
+    at_one = table["emulsion"] if phi == "emulsion" else table[friction].get(phi)
+    if at_one is None:
+        raise ValueError(f"cost.steps_per_strain_at_I1 has no entry for {friction} phi = {phi}; measure it (docs/workflow.md)")
+    return at_one / inertial(rate)
+
+
+def minutes(friction, phi, rate, strain, n, replica_strain=0.0):
+    steps = (strain + replica_strain) * steps_per_strain(friction, phi, rate)
+    seconds = n * steps * COST["ns_per_particle_step"][friction] * 1e-9 + COST["startup_s"]
+    return max(1, ceil(COST["safety"] * seconds / 60.0))
+
+
+N_GRID = int(G.get("particles") or 1000)                # the paper scenes hold N = 1000
+# The preparation's Coulomb mu (shear_md prepare.friction): "contact" keeps the scene's friction
+# while the packing is made (frictional states jam at the frictional phi_J); "0" makes it
+# frictionless and switches friction on for the shear, so frictional states below jamming exist.
+PREP_FRICTION = str(G.get("prepare_friction", "contact"))
+N_EMU = int(EMU.get("particles") or 200)
+COUNT = f"--particles.count {N_GRID}"
+P_REF = G["reference_pressure"]
+
+localrules: flow_curves, compare, report
+
+PREP = expand(f"{R}/prep/{{friction}}_phi{{phi}}_s{{seed}}.h5", friction=FRICTION, phi=PHI, seed=SEED)
+SHEAR = expand(f"{R}/shear/{{friction}}/phi{{phi}}/r{{rate}}/F{{force}}_s{{seed}}.h5",
+               friction=FRICTION, phi=PHI, rate=RATE, force=FORCE, seed=SEED)
+SCANS = [f"{R}/scan/{f}/phi{p}/r{r}_s{s}.h5" for (f, p, r) in points(SCAN, "points") for s in SEED]
+ISFS = [f"{R}/isf/{f}/phi{p}/r{r}_s{s}.h5" for (f, p, r) in points(ISF, "points") for s in SEED]
+FLOWS = expand(f"{R}/flow/{{friction}}_phi{{phi}}_s{{seed}}.h5", friction=FRICTION, phi=PHI, seed=SEED)
+EMU_RATE = texts(EMU["rate"], "emulsion.rate")
+EMU_SHEAR = expand(f"{R}/emulsion/shear_r{{rate}}_s{{seed}}.h5", rate=EMU_RATE, seed=SEED)
+SCHEDULES = ANN["schedules"]                            # name -> schedule file (data/schedules/)
+ANNEALS = expand(f"{R}/emulsion/anneal_{{schedule}}_s{{seed}}.h5", schedule=list(SCHEDULES), seed=SEED)
+COMPARES = expand(f"{R}/emulsion/compare_r{{rate}}_s{{seed}}", rate=EMU_RATE, seed=SEED)
+# every run is a target, not only the report: Snakemake 7 does not rebuild a deleted
+# intermediate while the final target exists and is newer
+TARGETS += [*PREP, *SHEAR, *SCANS, *ISFS, *FLOWS, *EMU_SHEAR, *ANNEALS, *COMPARES, f"{R}/report"]
+
+rule prepare:
+    # the packing every run at this (friction, phi, seed) starts from
+    output: f"{R}/prep/{{friction}}_phi{{phi}}_s{{seed}}.h5"
+    log: f"{R}/logs/prep/{{friction}}_phi{{phi}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, prep_friction=PREP_FRICTION
+    threads: 1
+    resources: runtime=lambda w: max(1, ceil(COST["safety"] * COST["prepare_s"] * N_GRID / 1000 / 60)),
+               mem_mb=memory(N_GRID)
+    shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} {params.particles} "
+           "--packing.seed {wildcards.seed} --prepare.friction {params.prep_friction} --run.stages prepare > {log} 2>&1"
+
+rule shear:
+    # F0: the unperturbed run; F = x: the permanent probe force x P d_L^2 (Einstein route)
+    input: prep=rules.prepare.output
+    output: f"{R}/shear/{{friction}}/phi{{phi}}/r{{rate}}/F{{force}}_s{{seed}}.h5"
+    log: f"{R}/logs/shear/{{friction}}_phi{{phi}}_r{{rate}}_F{{force}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
+            strain=lambda w: strain_of(G, w.rate), samples=G["samples"],
+            inertial=lambda w: inertial(w.rate),
+            probe=lambda w: "" if float(w.force) == 0 else f"--measure.probe-force Pd2:{w.force}"
+    threads: 1
+    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID),
+               mem_mb=memory(N_GRID)
+    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID))
+    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+           "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
+           "{params.probe} > {log} 2>&1"
+
+def scan_replica_strain(rate):
+    # each force runs its realisations over the scan lag (a sixteenth of the run by default)
+    return len(SCAN["forces"]) * SCAN["realisations"] * strain_of(SCAN, rate) / 16.0
+
+rule scan:
+    # the linear-response scan: R(t)/f = AD/f for several forces from the same origins
+    input: prep=rules.prepare.output
+    output: f"{R}/scan/{{friction}}/phi{{phi}}/r{{rate}}_s{{seed}}.h5"
+    log: f"{R}/logs/scan/{{friction}}_phi{{phi}}_r{{rate}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
+            strain=lambda w: strain_of(SCAN, w.rate), samples=SCAN["samples"],
+            inertial=lambda w: inertial(w.rate),
+            forces="Pd2:" + ",".join(texts(SCAN["forces"], "scan.forces")), realisations=SCAN["realisations"]
+    threads: 1
+    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(SCAN, w.rate), N_GRID, scan_replica_strain(w.rate)),
+               mem_mb=memory(N_GRID, len(SCAN["forces"]) * SCAN["realisations"])
+    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(SCAN, w.rate), N_GRID, scan_replica_strain(w.rate)))
+    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+           "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
+           "--measure.scan-forces {params.forces} --measure.scan-realisations {params.realisations} > {log} 2>&1"
+
+def isf_replica_strain(rate):
+    # switch-on and ISF realisations, each over the longest lag (a sixteenth of the run)
+    return 2 * ISF["realisations"] * strain_of(ISF, rate) / 16.0
+
+rule isf:
+    # an unperturbed main run with switch-on mobility replicas (Einstein T_eff at all lags) and
+    # ISF replicas (F_s, chi_k): the ISF parametric plot against the Einstein T_eff
+    input: prep=rules.prepare.output
+    output: f"{R}/isf/{{friction}}/phi{{phi}}/r{{rate}}_s{{seed}}.h5"
+    log: f"{R}/logs/isf/{{friction}}_phi{{phi}}_r{{rate}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
+            strain=lambda w: strain_of(ISF, w.rate), samples=ISF["samples"],
+            inertial=lambda w: inertial(w.rate), switch_on=f"Pd2:{ISF['switch_on_force']}",
+            isf=f"Pd2:{ISF['isf_force']}", realisations=ISF["realisations"]
+    threads: 1
+    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(ISF, w.rate), N_GRID, isf_replica_strain(w.rate)),
+               mem_mb=memory(N_GRID, 2 * ISF["realisations"])
+    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(ISF, w.rate), N_GRID, isf_replica_strain(w.rate)))
+    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+           "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
+           "--measure.switch-on-force {params.switch_on} --measure.switch-on-realisations {params.realisations} "
+           "--measure.isf-force {params.isf} --measure.isf-realisations {params.realisations} > {log} 2>&1"
+
+rule flow_curves:
+    # Herschel-Bulkley and the power laws over the unperturbed runs of one (friction, phi)
+    input: expand(f"{R}/shear/{{{{friction}}}}/phi{{{{phi}}}}/r{{rate}}/F0_s{{{{seed}}}}.h5", rate=RATE)
+    output: f"{R}/flow/{{friction}}_phi{{phi}}_s{{seed}}.h5"
+    log: f"{R}/logs/flow/{{friction}}_phi{{phi}}_s{{seed}}.log"
+    params: exe=FLOW_CURVES
+    shell: "{params.exe} --out {output} {input} > {log} 2>&1"
+
+# The paper's method of the ergodicity test at every emulsion rate, as four thin rules: prepare the 200-particle emulsion, shear it,
+# anneal from the same packing along each schedule file of the config, compare.
+rule emulsion_prepare:
+    output: f"{R}/emulsion/prep_s{{seed}}.h5"
+    log: f"{R}/logs/emulsion/prep_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=EMU["scene"], particles=f"--particles.count {N_EMU}"
+    threads: 1
+    resources: runtime=lambda w: max(1, ceil(COST["safety"] * COST["prepare_s"] * N_EMU / 1000 / 60)), mem_mb=memory(N_EMU)
+    shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} {params.particles} "
+           "--packing.seed {wildcards.seed} --run.stages prepare > {log} 2>&1"
+
+rule emulsion_shear:
+    input: prep=rules.emulsion_prepare.output
+    output: f"{R}/emulsion/shear_r{{rate}}_s{{seed}}.h5"
+    log: f"{R}/logs/emulsion/shear_r{{rate}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=EMU["scene"], particles=f"--particles.count {N_EMU}", pref=P_REF,
+            strain=lambda w: strain_of(EMU, w.rate), samples=EMU["samples"], inertial=lambda w: inertial(w.rate),
+            probe=f"Pd2:{EMU['probe_force']}",
+            inherent=f"--measure.inherent-every {EMU['inherent_every']}" if EMU.get("inherent_every") else ""
+    threads: 1
+    resources: runtime=lambda w: minutes("frictionless", "emulsion", w.rate, strain_of(EMU, w.rate), N_EMU), mem_mb=memory(N_EMU)
+    group: lambda w: short(minutes("frictionless", "emulsion", w.rate, strain_of(EMU, w.rate), N_EMU))
+    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+           "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
+           "--measure.probe-force {params.probe} {params.inherent} > {log} 2>&1"
+
+rule anneal:
+    # the schedule file is an input: editing it (or pointing the config at another) reruns
+    input: prep=rules.emulsion_prepare.output, schedule=lambda w: SCHEDULES[w.schedule]
+    output: f"{R}/emulsion/anneal_{{schedule}}_s{{seed}}.h5"
+    log: f"{R}/logs/emulsion/anneal_{{schedule}}_s{{seed}}.log"
+    params: exe=ANNEAL, seed=lambda w: w.seed
+    threads: 1
+    resources: runtime=lambda w: anneal_minutes(SCHEDULES[w.schedule], N_EMU), mem_mb=memory(N_EMU)
+    group: lambda w: short(anneal_minutes(SCHEDULES[w.schedule], N_EMU))
+    shell: "{RUN_POINT} {output} - 0 -- {params.exe} --schedule {input.schedule} --packing.from {input.prep} "
+           "--sampler.seed {params.seed} > {log} 2>&1"
+
+rule compare:
+    # compare.anneal: the ladders whose leaves give E_final(T*); compare.anneal_shorter (optional):
+    # the same ladders annealed for a shorter time, the report's convergence check;
+    # compare.target_strain/target_seeds (optional): the length the error bars are extrapolated to.
+    input: shear=f"{R}/emulsion/shear_r{{rate}}_s{{seed}}.h5",
+           anneal=lambda w: [f"{R}/emulsion/anneal_{name}_s{w.seed}.h5" for name in CMP["anneal"]],
+           shorter=lambda w: [f"{R}/emulsion/anneal_{name}_s{w.seed}.h5" for name in CMP.get("anneal_shorter", [])]
+    output: directory(f"{R}/emulsion/compare_r{{rate}}_s{{seed}}")
+    log: f"{R}/logs/emulsion/compare_r{{rate}}_s{{seed}}.log"
+    params: exe=COMPARE, discard=CMP["discard"], bootstrap=CMP["bootstrap"],
+            anneal=lambda w, input: " ".join(f"--anneal {a}" for a in input.anneal),
+            shorter=lambda w, input: " ".join(f"--anneal-shorter {a}" for a in input.shorter),
+            target=(f"--target-strain {CMP['target_strain']} --target-seeds {CMP.get('target_seeds', 0)}"
+                    if CMP.get("target_strain") else "")
+    shell: "{params.exe} --shear {input.shear} {params.anneal} {params.shorter} {params.target} --out {output} "
+           "--discard {params.discard} --bootstrap {params.bootstrap} > {log} 2>&1"
+
+def manifest_lines():
+    """One line per result file: kind, friction, phi, rate (paper r), force (P d_L^2), seed, path."""
+    rows = []
+    for f in FRICTION:
+        for p in PHI:
+            for s in SEED:
+                rows.append(("flow", f, p, "-", "-", s, f"{R}/flow/{f}_phi{p}_s{s}.h5"))
+                for r in RATE:
+                    for F in FORCE:
+                        rows.append(("shear", f, p, r, F, s, f"{R}/shear/{f}/phi{p}/r{r}/F{F}_s{s}.h5"))
+    for (f, p, r) in points(SCAN, "points"):
+        for s in SEED:
+            rows.append(("scan", f, p, r, "-", s, f"{R}/scan/{f}/phi{p}/r{r}_s{s}.h5"))
+    for (f, p, r) in points(ISF, "points"):
+        for s in SEED:
+            rows.append(("isf", f, p, r, "-", s, f"{R}/isf/{f}/phi{p}/r{r}_s{s}.h5"))
+    for r in EMU_RATE:
+        for s in SEED:
+            rows.append(("emulsion", "frictionless", "-", r, EMU["probe_force"], s, f"{R}/emulsion/shear_r{r}_s{s}.h5"))
+            rows.append(("compare", "frictionless", "-", r, "-", s, f"{R}/emulsion/compare_r{r}_s{s}"))
+    return ["\t".join(row) for row in rows]
+
+rule report:
+    # every figure and the table of fitted numbers, from the result files only
+    input: SHEAR, SCANS, ISFS, FLOWS, EMU_SHEAR, COMPARES
+    output: directory(f"{R}/report")
+    log: f"{R}/logs/report.log"
+    params: exe=STUDY_REPORT, study=config["study"], manifest=manifest_lines(),
+            parametric=lambda w: "{R}/shear/{friction}/phi{phi}/r{rate}/F{force}_s{seed}.h5".format(
+                R=R, seed=SEED[0], **config["report"]["parametric"])
+    run:
+        os.makedirs(f"{R}/logs", exist_ok=True)
+        manifest = f"{R}/manifest.tsv"
+        with open(manifest, "w") as out:
+            out.write("kind\tfriction\tphi\trate\tforce\tseed\tpath\n")
+            out.write("\n".join(params.manifest) + "\n")
+        shell("{params.exe} --study {params.study} --manifest {manifest} --parametric {params.parametric} "
+              "--out {output} > {log} 2>&1")
+        # every run's numbers in one small file for git, from which study_report --summary rebuilds
+        # the claims table without the HDF5 files
+        shell("workflow/scripts/summarize {R} {output}/runs.tsv >> {log} 2>&1 && cp {manifest} {output}/manifest.tsv")
