@@ -497,7 +497,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         if (ctx.convergence) {
             const ConvergenceVerdict& cv = ctx.convergence->verdict;
             if (cv.outcome == ConvergenceOutcome::NotConverged)
-                v << " " << bold("But " + leafEnergy + "(T*) is not converged") << " (it " << cv.reason
+                v << " " << bold("But " + leafEnergy + "(T*) is not converged") << " (" << cv.reason
                   << "; see below): the verdict is that of this protocol at this length.";
             else
                 v << " Convergence of " << leafEnergy << "(T*): " << nameOf(cv.outcome) << " (" << cv.reason << "; see below).";

@@ -41,8 +41,10 @@ ergodicity:
     # the arguments): per seed a trunk at T_aux = 1 cooled through T* = 100 30 10 3 1 0.3 0.1
     # (units of E/N of the prepared packing), a leaf at every rung annealing T_aux to 1e-12. Its
     # heating twin (data/schedules/heating_ladder.ini, the hysteresis test) doubles the study's
-    # annealing time and is left out here (null); the paper-length study runs it.
+    # annealing time and is left out here (null); the paper-length study runs it. The same ladder
+    # with 4x shorter segments is the convergence test in annealing length.
     schedule: data/schedules/cooling_ladder.ini
+    shorter_schedule: data/schedules/cooling_ladder_shorter.ini
     heating_schedule: null
   compare:
     discard: 0.2

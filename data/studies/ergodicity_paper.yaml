@@ -30,6 +30,7 @@ ergodicity:
     blocks: 8
   paper_method:
     schedule: data/schedules/cooling_ladder_paper.ini
+    shorter_schedule: data/schedules/cooling_ladder_paper_shorter.ini
     heating_schedule: data/schedules/heating_ladder_paper.ini
   compare:
     discard: 0.2

@@ -6,7 +6,8 @@
 #   ensemble: the inherent-structure ensemble at a ladder of T* by replica exchange, the measure
 #     the test uses: runs from a hot start (the estimate), the same runs 4x shorter (the
 #     convergence test) and runs from the cold packing (the hysteresis test);
-#   paper_method: the Makse-Kurchan cooling ladder of T* (the paper's method) and its heating twin;
+#   paper_method: the Makse-Kurchan cooling ladder of T* (the paper's method), the same 4x shorter
+#     and its heating twin;
 #   compare: the verdict on the ensemble (report/), the paper's method beside it (report/paper-method/).
 # The target rules ergodicity_packing and ergodicity_runs let scripts/run-study time the stages.
 import configparser
@@ -24,7 +25,9 @@ E_PAPER = E.get("paper_method") if config.get("paper_method", True) else None
 E_LADDERS = {}                                          # output name -> schedule file
 if E_PAPER:
     E_LADDERS["anneal"] = E_PAPER["schedule"]
-    if E_PAPER.get("heating_schedule"):
+    if E_PAPER.get("shorter_schedule"):                 # the same ladder 4x shorter: the convergence test
+        E_LADDERS["anneal_shorter"] = E_PAPER["shorter_schedule"]
+    if E_PAPER.get("heating_schedule"):                 # the same T* reached by heating: the hysteresis test
         E_LADDERS["anneal_heating"] = E_PAPER["heating_schedule"]
 for name, path in E_LADDERS.items():
     if not os.path.isfile(path):
@@ -117,7 +120,7 @@ rule paper_method:
     input: prep=rules.ergodicity_prepare.output, schedule=lambda w: E_LADDERS[w.name]
     output: f"{ER}/{{name}}.h5"
     log: f"{ER}/logs/{{name}}.log"
-    wildcard_constraints: name="anneal|anneal_heating"
+    wildcard_constraints: name="anneal|anneal_shorter|anneal_heating"
     params: exe=ANNEAL
     priority: 10
     threads: 1
@@ -140,8 +143,7 @@ rule ergodicity_compare:
     params: exe=COMPARE,
             runs=" ".join({"hot": "--anneal", "shorter": "--anneal-shorter", "cold": "--anneal-heating"}[start]
                           + f" {ER}/ensemble_{start}_s{seed}.h5" for (start, seed) in E_RUNS),
-            ladders=" ".join(("--anneal-heating " if name == "anneal_heating" else "--anneal ") + f"{ER}/{name}.h5"
-                             for name in E_LADDERS),
+            ladders=" ".join(f"--{name.replace('_', '-')} {ER}/{name}.h5" for name in E_LADDERS),
             common=(f"--discard {E_COMPARE['discard']} --bootstrap {E_COMPARE['bootstrap']} "
                     f"--target-strain {E_COMPARE['target_strain']} --target-seeds {E_COMPARE['target_seeds']}"),
             blocks=E_ENSEMBLE["blocks"]
