@@ -23,6 +23,13 @@ namespace compare {
 
 namespace {
 
+// The ladder is the inherent-structure ensemble of replica_exchange (blocks and rungs), not
+// annealed leaves (seeds and paths): the figures and captions name what was sampled.
+bool fromEnsemble(const Comparison& c)
+{
+    return !c.anneal.empty() && c.anneal.front().program == "replica_exchange";
+}
+
 std::ofstream openOut(const std::string& path)
 {
     std::ofstream out(path);
@@ -507,8 +514,15 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         r << paragraph(v.str());
     }
     // The answer first: the verdict, then the two figures it rests on, then the numbers.
-    r << figure("energy_curve", "E_final(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
-    r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the E_final of every annealed leaf");
+    if (fromEnsemble(c)) {
+        r << figure("energy_curve", leafEnergy + "(T*) of the ensemble over its blocks with the interpolant, ⟨E⟩_shear and X_E marked");
+        r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the " + leafEnergy +
+                                               " of every block and rung of the ensemble");
+    } else {
+        r << figure("energy_curve", leafEnergy + "(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
+        r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the " + leafEnergy +
+                                               " of every annealed leaf");
+    }
     Table key({"quantity", "value", "standard error", "unit", "/(P d_L³)"});
     key.add({"T_eff (" + c.shear.front().effectiveTemperatureName + ")", show(c.effectiveTemperature), show(c.effectiveTemperatureError, 2), "J",
              show(c.effectiveTemperature / scale, 3)});
@@ -533,7 +547,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         r << paragraph(m.str());
     }
     const std::vector<EndStateCount> classes = endStateCounts(c);
-    const bool ensemble = !c.anneal.empty() && c.anneal.front().program == "replica_exchange";
+    const bool ensemble = fromEnsemble(c);
     if (ensemble) {
         r << paragraph("Measure tested: the " + bold("inherent-structure ensemble") +
                        " at temperature T*, P(ν) ∝ ∫ over the basin of ν of e^(−E/T*) — the mechanically stable packings (minima "
@@ -743,7 +757,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "do for [ext in \"png svg\"] {\n"
       << "  if (ext eq \"png\") { set terminal pngcairo size 900,600 enhanced font \",11\" } else { set terminal svg size 900,600 enhanced font \",11\" }\n"
       << "  set output \"energy_distribution.\".ext\n"
-      << "  set title \"Shear energy distribution and annealed " << leafLabel << "\"\n"
+      << "  set title \"Shear energy distribution and " << (fromEnsemble(c) ? "the ensemble's " : "annealed ") << leafLabel << "\"\n"
       << "  set xlabel \"E [J]\"; set ylabel \"probability density [J^{-1}]\"; unset logscale\n"
       << "  set format x \"%.4g\"; set format y \"%.3g\"; set autoscale\n"
       << "  set style fill transparent solid 0.3; set key top right\n"
@@ -751,11 +765,11 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  plot \"energy_distribution.dat\" u 1:2:4 w boxes lc rgb \"#3060c0\" t \"shear (" << 100.0 * c.distribution.coverage
       << "% band shaded)\", \\\n"
       << "       \"\" u 1:2:3 w yerrorbars lc rgb \"#203080\" pt 7 ps 0.4 t \"block-average error\", \\\n"
-      << "       \"leaves.dat\" u 1:(0):(0):(Ptop) w vectors nohead lc rgb \"#c03020\" dt 2 t \"" << leafLabel << " of the leaves\"\n"
+      << "       \"leaves.dat\" u 1:(0):(0):(Ptop) w vectors nohead lc rgb \"#c03020\" dt 2 t \"" << leafLabel << (fromEnsemble(c) ? " of the blocks" : " of the leaves") << "\"\n"
       << "  unset object 1\n"
       << "  set output \"energy_curve.\".ext\n"
       << "  set title \"" << leafLabel << "(T*) from the "
-      << (!c.anneal.empty() && c.anneal.front().program == "replica_exchange" ? "inherent-structure ensemble" : "annealing ladder") << "\"\n"
+      << (fromEnsemble(c) ? "inherent-structure ensemble" : "annealing ladder") << "\"\n"
       << "  set xlabel \"T* [J]\"; set ylabel \"" << leafLabel << " [J]\"; set logscale x; set format x \"%.0e\"; set key bottom right\n"
       << "  set format y \"%.6g\"; set xrange [Xmin:Xmax]; set yrange [Ymin:Ymax]\n"
       << "  set arrow 1 from graph 0, first Emean to graph 1, first Emean nohead lc rgb \"#3060c0\"\n"
