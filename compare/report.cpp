@@ -775,7 +775,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  set arrow 1 from graph 0, first Emean to graph 1, first Emean nohead lc rgb \"#3060c0\"\n"
       << "  if (XE > 0) { set arrow 2 from XE, graph 0 to XE, graph 1 nohead lc rgb \"#c03020\" lw 2 } else { unset arrow 2 }\n"
       << "  if (Teff > 0) { set arrow 3 from Teff, graph 0 to Teff, graph 1 nohead lc rgb \"#208020\" dt 2 } else { unset arrow 3 }\n"
-      << "  plot \"energy_curve.dat\" u 1:2:3 w yerrorbars pt 7 lc rgb \"black\" t \"mean ± SE over seeds\", \\\n"
+      << "  plot \"energy_curve.dat\" u 1:2:3 w yerrorbars pt 7 lc rgb \"black\" t \"mean ± SE over " << (fromEnsemble(c) ? "blocks" : "seeds") << "\", \\\n"
       << "       \"energy_curve_interpolant.dat\" w l lc rgb \"black\" t \"" << c.curveMethod << " interpolant\", \\\n"
       << "       NaN w l lc rgb \"#3060c0\" t \"<E>_{shear}\", NaN w l lc rgb \"#c03020\" lw 2 t \"X_E\", \\\n"
       << "       NaN w l lc rgb \"#208020\" dt 2 t \"T_{eff}\"\n"
