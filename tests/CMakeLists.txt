@@ -168,8 +168,11 @@ add_test(NAME workflow.ergodicity_study
                  ${CMAKE_CURRENT_BINARY_DIR}/workflow_ergodicity)
 set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_study workflow.assertions_selftest
                      workflow.ergodicity_study PROPERTIES LABELS workflow TIMEOUT 600)
-# Both Snakemake studies take the repository's .snakemake lock: never at the same time.
-set_tests_properties(workflow.ci_study workflow.slurm_study workflow.ergodicity_study PROPERTIES RESOURCE_LOCK snakemake)
+# The longest tests first (CTest orders by COST, here the measured seconds), so that two jobs
+# do not end with one of them alone; the studies write disjoint files and may overlap.
+set_tests_properties(workflow.slurm_study PROPERTIES COST 170)
+set_tests_properties(workflow.ergodicity_study PROPERTIES COST 110)
+set_tests_properties(workflow.ci_study PROPERTIES COST 90)
 
 # docs: every command in a fenced block of README.md and docs/ runs (or is listed as checked by
 # hand in docs/commands-checked-by-hand.txt), and every relative link resolves.

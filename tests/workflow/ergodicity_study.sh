@@ -68,8 +68,14 @@ sleep 1
 kill -9 -- "-$leader" 2> /dev/null
 wait "$leader" 2> /dev/null
 check "the killed study left no report" [ ! -e "$report/index.html" ]
+check "the kill left Snakemake's lock on the study's files" "grep -qlF '$results/' .snakemake/locks/*.lock"
+# Another study's lock (a file outside this study) must survive the resume.
+other=.snakemake/locks/ergodicity-study-test-$$.output.lock
+echo "$work/another-study/run.h5" > "$other"
 "${study[@]}" --config "results=$results" "build=$build" > "$work/resumed.out" 2>&1
 rc=$?
+check "the resume left another study's lock alone" [ -f "$other" ]
+rm -f "$other"
 check "run again, the killed study ends (exit code 0; output $work/resumed.out)" [ "$rc" -eq 0 ]
 check "it did not redo the packing" '[ "$(stat -c %Y "$results/prep.h5")" = "$prepstamp" ]'
 check "the resumed ensemble run has the uninterrupted one's numbers" \
