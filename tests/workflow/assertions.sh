@@ -18,3 +18,9 @@ check() {
     fi
     if [ "$passed_" -eq 1 ]; then echo "ok - $name"; pass=$((pass + 1)); else echo "FAIL - $name"; fail=$((fail + 1)); fi
 }
+# finish: the counts, and exit code 0 only when no check failed.
+finish() { echo "$pass passed, $fail failed"; [ "$fail" -eq 0 ]; exit; }
+# requireSnakemake: a workflow test without Snakemake fails at once, saying why.
+requireSnakemake() {
+    command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
+}

@@ -14,8 +14,7 @@ build=$2
 work=$3
 cd "$src" || exit 1
 . tests/workflow/assertions.sh
-finish() { echo "$pass passed, $fail failed"; [ "$fail" -eq 0 ]; exit; }
-command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
+requireSnakemake
 rm -rf "$work" && mkdir -p "$work" || exit 1
 study=(scripts/run-study --study data/studies/ergodicity_ci.yaml --no-build)
 results=$work/results

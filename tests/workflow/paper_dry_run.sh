@@ -8,7 +8,7 @@ src=$1
 work=$2
 cd "$src" || exit 1
 . tests/workflow/assertions.sh
-command -v snakemake > /dev/null || { echo "FAIL - snakemake is not installed (scripts/install-deps installs it)"; exit 1; }
+requireSnakemake
 rm -rf "$work" && mkdir -p "$work" || exit 1
 # results elsewhere, so that nothing of an existing study counts as done
 snakemake --configfile data/studies/paper.yaml --config "results=$work/results" -n > "$work/dry.log" 2>&1
@@ -36,5 +36,4 @@ read -r jobs ok total longest bad < "$work/requests"
 check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" '[ "$jobs" -eq 793 ] && [ "$ok" -eq "$jobs" ]'
 check "the longest request is hours ($((longest / 60)) h)" [ "$longest" -ge 120 ]
 echo "# paper study: 816 jobs, $((total / 60)) core-hours requested (cost.safety included)"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -24,7 +24,7 @@ export SLURM_PORT=${SLURM_PORT:-16827}     # not the default ports, so a develop
 scripts/local-slurm start "$cluster" > "$work/slurm-start.log" 2>&1
 started=$?
 check "scripts/local-slurm starts slurmctld, slurmd and munged ($(tail -1 "$work/slurm-start.log"))" [ "$started" -eq 0 ]
-[ "$started" -eq 0 ] || { cat "$work/slurm-start.log"; echo "$pass passed, $fail failed"; exit 1; }
+[ "$started" -eq 0 ] || { cat "$work/slurm-start.log"; finish; }
 trap 'scripts/local-slurm stop "$cluster"' EXIT
 export SLURM_CONF=$cluster/slurm.conf
 export USER=${USER:-root}
@@ -65,5 +65,4 @@ rows=$(($(wc -l < "$table" 2> /dev/null || echo 1) - 1))
 nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/)' "$table" 2> /dev/null | wc -l)
 check "the report's table holds $rows finite fitted numbers" '[ "$rows" -ge 80 ] && [ "$nonfinite" -eq 0 ]'
 check "16 figures drawn" [ "$(ls "$work"/results/report/*.png 2> /dev/null | wc -l)" -eq 16 ]
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
