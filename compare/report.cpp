@@ -514,15 +514,11 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         r << paragraph(v.str());
     }
     // The answer first: the verdict, then the two figures it rests on, then the numbers.
-    if (fromEnsemble(c)) {
-        r << figure("energy_curve", leafEnergy + "(T*) of the ensemble over its blocks with the interpolant, ⟨E⟩_shear and X_E marked");
-        r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the " + leafEnergy +
-                                               " of every block and rung of the ensemble");
-    } else {
-        r << figure("energy_curve", leafEnergy + "(T*) over the seeds with the interpolant, ⟨E⟩_shear and X_E marked");
-        r << figure("energy_distribution", "Shear energy distribution (bin errors from block averages) with the " + leafEnergy +
-                                               " of every annealed leaf");
-    }
+    const std::string over = fromEnsemble(c) ? " of the ensemble over its blocks" : " over the seeds";
+    const std::string each = fromEnsemble(c) ? "every block and rung of the ensemble" : "every annealed leaf";
+    r << figure("energy_curve", leafEnergy + "(T*)" + over + " with the interpolant, ⟨E⟩_shear and X_E marked");
+    r << figure("energy_distribution",
+                "Shear energy distribution (bin errors from block averages) with the " + leafEnergy + " of " + each);
     Table key({"quantity", "value", "standard error", "unit", "/(P d_L³)"});
     key.add({"T_eff (" + c.shear.front().effectiveTemperatureName + ")", show(c.effectiveTemperature), show(c.effectiveTemperatureError, 2), "J",
              show(c.effectiveTemperature / scale, 3)});
