@@ -18,6 +18,8 @@ add_library(core STATIC
   src/integrate/velocity_verlet.cpp
   src/observe/thermo.cpp
   src/observe/block_average.cpp
+  src/observe/importance_weights.cpp
+  src/observe/mbar.cpp
   src/observe/time_correlator.cpp
   src/io/lammps_data.cpp
   src/io/h5_file.cpp
@@ -33,6 +35,9 @@ add_library(core STATIC
   src/minimize/inherent_structure.cpp
   src/minimize/stationary_point.cpp
   src/edwards/end_state.cpp
+  src/edwards/basin_harmonics.cpp
+  src/edwards/flat_measure.cpp
+  src/edwards/basin_integration.cpp
   src/enumerate/cubic_symmetry.cpp
   src/enumerate/metropolis.cpp
   src/enumerate/stationary_catalogue.cpp

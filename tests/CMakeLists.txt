@@ -40,6 +40,10 @@ add_executable(unit_tests
   unit/checkpoint_test.cpp
   unit/compare_inputs_test.cpp
   unit/claims_test.cpp
+  unit/importance_weights_test.cpp
+  unit/mbar_test.cpp
+  unit/flat_measure_test.cpp
+  unit/basin_harmonics_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 # gmock: the matchers (HasSubstr, IsEmpty) are not all header-only; a Debug build references them.

@@ -19,6 +19,8 @@ enum class StreamId : std::uint32_t {
     ReplicaSwap,     ///< acceptance draws of replica-exchange swaps
     StationaryStarts, ///< random starts of the stationary-point enumeration
     Metropolis,      ///< trial moves and acceptance draws of the Metropolis reference sampler
+    Bootstrap,       ///< resampling of independent blocks for error bars
+    BasinSampling,   ///< momenta and acceptance draws of the basin-restricted sampler
     Test = 99,       ///< reserved for tests
 };
 
