@@ -66,6 +66,7 @@ add_executable(physics_tests
   physics/edwards_toy_test.cpp
   physics/replica_exchange_test.cpp
   physics/small_box_ensembles_test.cpp
+  physics/small_box_flat_test.cpp
 )
 target_include_directories(physics_tests PRIVATE support)
 target_link_libraries(physics_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
@@ -75,7 +76,7 @@ gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVE
 
 # validation: slower, tighter statistical twins of physics tests (minutes); label validation, not run by CI.
 add_executable(validation_tests validation/replica_exchange_validation_test.cpp validation/small_box_validation_test.cpp
-  validation/fluid_fdr_validation_test.cpp)
+  validation/fluid_fdr_validation_test.cpp validation/small_box_flat_validation_test.cpp)
 target_include_directories(validation_tests PRIVATE support)
 target_link_libraries(validation_tests PRIVATE grantherm::core GTest::gtest_main GSL::gsl)
 target_compile_definitions(validation_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

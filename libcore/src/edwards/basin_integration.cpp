@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace core::edwards {
@@ -59,86 +60,13 @@ bool inBasin(const contact::Hertz& hertz, ParticleSystem p, const Box& box, cons
     return true;
 }
 
-} // namespace
-
-BasinIntegration integrateBasin(const contact::Hertz& hertz, const ParticleSystem& minimum, const Box& box, const BasinHarmonics& basin,
-                                const BasinSamplingParams& params)
+/// A(T_0) = E_anh(T_0)/T_0 (E_anh ∝ T² below the grid), then the trapezoid rule in ln T on
+/// g = E_anh/T: A_j = A_{j−1} + ½(g_{j−1} + g_j) ln(T_j/T_{j−1}). The errors of the g_j are
+/// independent (separate stretches of sampling); their coefficients add up per point.
+void accumulateAnharmonic(BasinIntegration& out)
 {
-    const auto& grid = params.temperatures;
-    if (grid.empty() || !std::is_sorted(grid.begin(), grid.end()) || !(grid.front() > 0.0) ||
-        std::adjacent_find(grid.begin(), grid.end()) != grid.end())
-        throw InputError("basin integration: the temperatures must be > 0 and strictly increasing");
-    if (basin.kind != BasinKind::Minimum) throw InputError("basin integration: the point is a " + toString(basin.kind) + ", not a minimum");
-    if (params.samples < 4 || params.leapfrogSteps < 1) throw InputError("basin integration: samples >= 4 and leapfrog steps >= 1 needed");
-
-    BasinIntegration out;
-    out.minimumEnergy = basin.energy;
-    out.modes = basin.modes;
-    const double tolerance = params.membershipTolerance * minimum.radius.minCoeff();
-    EnergyOf energyOf(hertz, box, params);
-    ParticleSystem p = minimum;
-    p.velocity.setZero();
-    const Eigen::Matrix3Xd reference = p.position;
-    const double omegaMax = maxAngularFrequency(energyOf(p), p, 1.0, 0.0);
-    double omegaDt = params.initialOmegaDt;
-    random::RandomStream rng(params.seed, random::StreamId::BasinSampling);
-    const Eigen::ArrayXd sqrtMass = p.mass.array().sqrt();
-
-    for (const double t : grid) {
-        std::vector<double> energies;
-        Index accepted = 0, escaped = 0;
-        for (Index trial = 0; trial < params.equilibration + params.samples; ++trial) {
-            const bool measuring = trial >= params.equilibration;
-            const Landscape& start = energyOf(p);
-            const double e0 = start.energy;
-            Eigen::Matrix3Xd force = start.force;
-            Eigen::Matrix3Xd momentum(3, p.size());
-            for (Index i = 0; i < p.size(); ++i)
-                for (int a = 0; a < 3; ++a) momentum(a, i) = rng.gaussian(std::sqrt(t) * sqrtMass(i));
-            const double k0 = 0.5 * (momentum.array().square().rowwise() * p.inverseMass.transpose().array()).sum();
-            ParticleSystem q = p;
-            const double dt = omegaDt / omegaMax;
-            const auto steps = std::max<Index>(1, params.leapfrogSteps / 2 + static_cast<Index>(rng.uniformInt(static_cast<std::uint64_t>(params.leapfrogSteps + 1))));
-            double e1 = e0;
-            for (Index s = 0; s < steps; ++s) {
-                momentum += 0.5 * dt * force;
-                q.position += dt * (momentum.array().rowwise() * q.inverseMass.transpose().array()).matrix();
-                integrate::wrapAll(q, box);
-                const Landscape& l = energyOf(q);
-                force = l.force;
-                e1 = l.energy;
-                momentum += 0.5 * dt * force;
-            }
-            const double k1 = 0.5 * (momentum.array().square().rowwise() * p.inverseMass.transpose().array()).sum();
-            const double logA = -(e1 + k1 - e0 - k0) / t;
-            const bool metropolis = std::isfinite(logA) && (logA >= 0.0 || rng.uniform() < std::exp(logA));
-            bool moved = false;
-            if (metropolis) {
-                ++out.quenches;
-                moved = inBasin(hertz, q, box, reference, tolerance, params);
-                if (moved) p.position = q.position, p.image = q.image;
-                else if (measuring) ++escaped;
-            }
-            if (!measuring) {
-                // Robbins–Monro on the step only before measuring: acceptance → 0.7.
-                omegaDt *= std::exp(0.05 * ((metropolis ? 1.0 : 0.0) - 0.7));
-                omegaDt = std::clamp(omegaDt, 1e-3, 1.5);
-                continue;
-            }
-            accepted += metropolis ? 1 : 0;
-            energies.push_back(moved ? e1 : e0);
-        }
-        const auto estimate = observe::correlatedEstimate(energies);
-        out.temperature.push_back(t);
-        out.meanEnergy.push_back(estimate.estimate.mean);
-        out.meanEnergyError.push_back(estimate.estimate.standardError);
-        out.anharmonicEnergy.push_back(estimate.estimate.mean - basin.energy - 0.5 * static_cast<double>(basin.modes) * t);
-        out.acceptance.push_back(static_cast<double>(accepted) / static_cast<double>(params.samples));
-        out.escapes.push_back(accepted > 0 ? static_cast<double>(escaped) / static_cast<double>(accepted) : 0.0);
-    }
-    // A(T_0) = E_anh(T_0)/T_0 (E_anh ∝ T² below the grid), then the trapezoid rule in ln T on
-    // g = E_anh/T: A_j = A_{j−1} + ½(g_{j−1} + g_j) ln(T_j/T_{j−1}). The errors of the g_j are
-    // independent (separate stretches of sampling); their coefficients add up per point.
+    out.logAnharmonic.clear();
+    out.logAnharmonicError.clear();
     const std::size_t m = out.temperature.size();
     std::vector<double> g(m), sg(m);
     for (std::size_t j = 0; j < m; ++j) {
@@ -162,6 +90,194 @@ BasinIntegration integrateBasin(const contact::Hertz& hertz, const ParticleSyste
         out.logAnharmonic.push_back(a);
         out.logAnharmonicError.push_back(std::sqrt(v));
     }
+}
+
+} // namespace
+
+/// The basin-restricted hybrid Monte Carlo chain of one minimum, carried from temperature to
+/// temperature (its configuration and step size).
+class BasinChain {
+public:
+    /// What one temperature's sampling gives.
+    struct Point {
+        double meanEnergy, directError, virial, virialError, acceptance, escapes, moved;
+    };
+
+    BasinChain(const contact::Hertz& hertz, const ParticleSystem& minimum, const Box& box, const BasinHarmonics& basin,
+               const BasinSamplingParams& params)
+        : hertz_(hertz), box_(box), basin_(basin), params_(params), energyOf_(hertz, box, params), p_(minimum),
+          reference_(minimum.position), tolerance_(params.membershipTolerance * minimum.radius.minCoeff()),
+          omegaDt_(params.initialOmegaDt), rng_(params.seed, random::StreamId::BasinSampling), sqrtMass_(minimum.mass.array().sqrt())
+    {
+        p_.velocity.setZero();
+        omegaMax_ = maxAngularFrequency(energyOf_(p_), p_, 1.0, 0.0);
+    }
+
+    Index quenches() const { return quenches_; }
+
+    /// params.equilibration trajectories (the step adapts there), then `samples` measured ones at T.
+    Point sample(double t, Index samples)
+    {
+        std::vector<double> energies, virialForm;
+        Index accepted = 0, escaped = 0, movedCount = 0;
+        for (Index trial = 0; trial < params_.equilibration + samples; ++trial) {
+            const bool measuring = trial >= params_.equilibration;
+            const auto [metropolis, moved] = trajectory(t);
+            if (!measuring) {
+                // Robbins–Monro on the step, only before measuring: the share of trajectories that
+                // end accepted *and* in the basin → ½. Steered on Metropolis alone, a narrow basin
+                // rejects ~99% of the trajectories at high T and the chain stays where the previous
+                // temperature left it (⟨E⟩ too low, A far too negative: measured −16 for a minimum
+                // the sampler visits at its harmonic rate).
+                omegaDt_ *= std::exp(0.05 * ((moved ? 1.0 : 0.0) - 0.5));
+                omegaDt_ = std::clamp(omegaDt_, 1e-4, 1.5);
+                continue;
+            }
+            accepted += metropolis ? 1 : 0;
+            escaped += metropolis && !moved ? 1 : 0;
+            movedCount += moved ? 1 : 0;
+            const Landscape& now = energyOf_(p_);
+            energies.push_back(now.energy);
+            // The virial form: E − E_ν − ½ Δx·∇E, Δx the displacement from ν (its mean, a
+            // translation, does not couple: Σ∇E = 0). Its mean is E_anh up to the basin's surface
+            // term, and it vanishes identically for a harmonic basin.
+            double virial = 0.0;
+            for (Index i = 0; i < p_.size(); ++i) virial += box_.separation(p_.position.col(i), reference_.col(i)).dr.dot(now.force.col(i));
+            virialForm.push_back(now.energy - basin_.energy + 0.5 * virial);
+        }
+        const auto direct = observe::correlatedEstimate(energies);
+        const auto virial = observe::correlatedEstimate(virialForm);
+        const auto n = static_cast<double>(samples);
+        return {direct.estimate.mean,
+                direct.estimate.standardError,
+                virial.estimate.mean,
+                virial.estimate.standardError,
+                static_cast<double>(accepted) / n,
+                accepted > 0 ? static_cast<double>(escaped) / static_cast<double>(accepted) : 0.0,
+                static_cast<double>(movedCount) / n};
+    }
+
+private:
+    /// One trajectory: {Metropolis accepted, accepted and in the basin (the move is made)}.
+    std::pair<bool, bool> trajectory(double t)
+    {
+        const Landscape& start = energyOf_(p_);
+        const double e0 = start.energy;
+        Eigen::Matrix3Xd force = start.force;
+        Eigen::Matrix3Xd momentum(3, p_.size());
+        for (Index i = 0; i < p_.size(); ++i)
+            for (int a = 0; a < 3; ++a) momentum(a, i) = rng_.gaussian(std::sqrt(t) * sqrtMass_(i));
+        // No total momentum: the centre of mass stays put (Σ F = 0), so the configuration cannot
+        // drift by a translation (~10 µm per trajectory in the 8-sphere box otherwise) until
+        // minimum images wrap. The Gaussian projected on Σp = 0 is the momentum distribution of
+        // the internal motion, whose configurational measure is the same.
+        const Vec3 drift = momentum.rowwise().sum() / p_.mass.sum();
+        for (Index i = 0; i < p_.size(); ++i) momentum.col(i) -= p_.mass(i) * drift;
+        const auto kinetic = [&] { return 0.5 * (momentum.array().square().rowwise() * p_.inverseMass.transpose().array()).sum(); };
+        const double k0 = kinetic();
+        ParticleSystem q = p_;
+        const double dt = omegaDt_ / omegaMax_;
+        const auto steps = std::max<Index>(
+            1, params_.leapfrogSteps / 2 + static_cast<Index>(rng_.uniformInt(static_cast<std::uint64_t>(params_.leapfrogSteps + 1))));
+        double e1 = e0;
+        for (Index s = 0; s < steps; ++s) {
+            momentum += 0.5 * dt * force;
+            q.position += dt * (momentum.array().rowwise() * q.inverseMass.transpose().array()).matrix();
+            integrate::wrapAll(q, box_);
+            const Landscape& l = energyOf_(q);
+            force = l.force;
+            e1 = l.energy;
+            momentum += 0.5 * dt * force;
+        }
+        const double logA = -(e1 + kinetic() - e0 - k0) / t;
+        const bool metropolis = std::isfinite(logA) && (logA >= 0.0 || rng_.uniform() < std::exp(logA));
+        if (!metropolis) return {false, false};
+        ++quenches_;
+        if (!inBasin(hertz_, q, box_, reference_, tolerance_, params_)) return {true, false};
+        p_.position = q.position;
+        p_.image = q.image;
+        return {true, true};
+    }
+
+    const contact::Hertz& hertz_;
+    const Box& box_;
+    const BasinHarmonics& basin_;
+    const BasinSamplingParams& params_;
+    EnergyOf energyOf_;
+    ParticleSystem p_;
+    Eigen::Matrix3Xd reference_;
+    double tolerance_;
+    double omegaDt_;
+    double omegaMax_ = 0.0;
+    random::RandomStream rng_;
+    Eigen::ArrayXd sqrtMass_;
+    Index quenches_ = 0;
+};
+
+BasinIntegration integrateBasin(const contact::Hertz& hertz, const ParticleSystem& minimum, const Box& box, const BasinHarmonics& basin,
+                                const BasinSamplingParams& params)
+{
+    const auto& grid = params.temperatures;
+    if (grid.empty() || !std::is_sorted(grid.begin(), grid.end()) || !(grid.front() > 0.0) ||
+        std::adjacent_find(grid.begin(), grid.end()) != grid.end())
+        throw InputError("basin integration: the temperatures must be > 0 and strictly increasing");
+    if (basin.kind != BasinKind::Minimum) throw InputError("basin integration: the point is a " + toString(basin.kind) + ", not a minimum");
+    if (params.samples < 4 || params.leapfrogSteps < 1 || params.directSamplesFactor < 1)
+        throw InputError("basin integration: samples >= 4, leapfrog steps >= 1 and direct-samples factor >= 1 needed");
+
+    // Which estimate of E_anh at each T. The virial form is free of the harmonic fluctuations
+    // (√(d/2)·T per sample) but carries the basin's surface term, ½T∮(Δx·n)e^{−E/T}/Z_ν ≥ 0, which
+    // biases it upward once the Boltzmann weight reaches the basin's boundary, before any escape is
+    // seen in a finite sample (measured on the 8-sphere box: 0.35 ± 0.02 T against 0.19 T direct at
+    // the last escape-free T of a minimum). The surface term falls as e^{−ΔE_b/T}, so the virial
+    // form is used only a factor kVirialMargin below the first T with an escape, and the direct one,
+    // with directSamplesFactor × the samples for its noise, from there up: the points already
+    // sampled in that band are sampled again.
+    constexpr double kVirialMargin = 8.0;
+    BasinChain chain(hertz, minimum, box, basin, params);
+    std::vector<BasinChain::Point> points;
+    std::vector<bool> direct;
+    bool escapedYet = false;
+    for (std::size_t j = 0; j < grid.size(); ++j) {
+        points.push_back(chain.sample(grid[j], escapedYet ? params.directSamplesFactor * params.samples : params.samples));
+        direct.push_back(escapedYet);
+        if (escapedYet || points.back().escapes == 0.0) continue;
+        escapedYet = true;
+        for (std::size_t i = 0; i <= j; ++i) {
+            if (grid[i] * kVirialMargin <= grid[j]) continue;
+            direct[i] = true;
+            if (params.directSamplesFactor > 1) points[i] = chain.sample(grid[i], params.directSamplesFactor * params.samples);
+        }
+    }
+    BasinIntegration out;
+    out.minimumEnergy = basin.energy;
+    out.modes = basin.modes;
+    for (std::size_t j = 0; j < grid.size(); ++j) {
+        const BasinChain::Point& pt = points[j];
+        const double t = grid[j];
+        out.temperature.push_back(t);
+        out.meanEnergy.push_back(pt.meanEnergy);
+        out.directAnharmonicEnergy.push_back(pt.meanEnergy - basin.energy - 0.5 * static_cast<double>(basin.modes) * t);
+        out.directError.push_back(pt.directError);
+        out.virialAnharmonicEnergy.push_back(pt.virial);
+        out.virialError.push_back(pt.virialError);
+        out.acceptance.push_back(pt.acceptance);
+        out.escapes.push_back(pt.escapes);
+        out.moved.push_back(pt.moved);
+        out.usesVirial.push_back(!direct[j]);
+        out.anharmonicEnergy.push_back(direct[j] ? out.directAnharmonicEnergy[j] : pt.virial);
+        out.meanEnergyError.push_back(direct[j] ? pt.directError : pt.virialError);
+    }
+    out.quenches = chain.quenches();
+    accumulateAnharmonic(out);
+    return out;
+}
+
+BasinIntegration perturbIntegration(const BasinIntegration& integration, random::RandomStream& rng)
+{
+    BasinIntegration out = integration;
+    for (std::size_t j = 0; j < out.anharmonicEnergy.size(); ++j) out.anharmonicEnergy[j] += rng.gaussian(out.meanEnergyError[j]);
+    accumulateAnharmonic(out);
     return out;
 }
 

@@ -219,10 +219,13 @@ FlatMeasureEstimate estimateFlatMeasure(const std::vector<FlatSample>& samples, 
     out.diagnostics = observe::diagnoseLogWeights(flatLogWeights(samples, full.mbar.logDenominator, std::isfinite(x) ? x : t.back()));
 
     // The report's curves on fixed grids (the same for every bootstrap replica).
-    for (Index c = 0; c < settings.curvePoints; ++c) {
+    out.curveCompactivity = settings.curveCompactivity;
+    for (Index c = 0; out.curveCompactivity.empty() && c < settings.curvePoints; ++c) {
         const double u = settings.curvePoints > 1 ? static_cast<double>(c) / static_cast<double>(settings.curvePoints - 1) : 0.0;
         out.curveCompactivity.push_back(std::exp(std::log(t.front() / 30.0) + u * std::log(30.0 * t.back() / (t.front() / 30.0))));
     }
+    for (const double c : out.curveCompactivity)
+        out.curveDiagnostics.push_back(observe::diagnoseLogWeights(flatLogWeights(samples, full.mbar.logDenominator, c)));
     double eMin = samples.front().energy, eMax = eMin;
     for (const FlatSample& s : samples) eMin = std::min(eMin, s.energy), eMax = std::max(eMax, s.energy);
     std::vector<double> edges, centres;
@@ -247,7 +250,10 @@ FlatMeasureEstimate estimateFlatMeasure(const std::vector<FlatSample>& samples, 
             const auto& members = byBlock[rng.uniformInt(static_cast<std::uint64_t>(blocks))];
             pick.insert(pick.end(), members.begin(), members.end());
         }
-        const Pooled p = pool(samples, logBasin, pick, t, &full.mbar.freeEnergy);
+        const Eigen::MatrixXd perturbed = settings.perturbedBasin ? settings.perturbedBasin(r) : Eigen::MatrixXd();
+        if (settings.perturbedBasin && (perturbed.rows() != logBasin.rows() || perturbed.cols() != logBasin.cols() || !perturbed.allFinite()))
+            throw InputError("flat measure: a perturbed basin model of the wrong size or with a non-finite entry");
+        const Pooled p = pool(samples, settings.perturbedBasin ? perturbed : logBasin, pick, t, &full.mbar.freeEnergy);
         if (!p.valid) {
             ++invalid;
             continue;

@@ -10,6 +10,11 @@
 
 namespace core::observe {
 
+namespace {
+/// Distinct values a tail needs before a Pareto shape is fitted to it.
+constexpr std::size_t kMinimumTailLevels = 10;
+} // namespace
+
 double generalisedParetoShape(std::span<const double> exceedances)
 {
     std::vector<double> x(exceedances.begin(), exceedances.end());
@@ -80,7 +85,15 @@ ImportanceDiagnostics diagnoseLogWeights(std::span<const double> logWeights)
             if (e > 0.0) exceedances.push_back(e);
         }
         // Ties at the threshold (equal weights) leave no tail: the weights are as light as can be.
-        d.paretoShape = exceedances.size() >= 2 ? generalisedParetoShape(exceedances) : 0.0;
+        // A tail of a few distinct values (a revisited minimum repeats its weight, as in a small
+        // system's ensemble) is a finite discrete distribution, whose variance exists; a Pareto fit
+        // to a handful of levels means nothing, so k̂ is left undefined there.
+        std::vector<double> levels = exceedances;
+        std::sort(levels.begin(), levels.end());
+        levels.erase(std::unique(levels.begin(), levels.end(), [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(a, b); }),
+                     levels.end());
+        if (exceedances.size() < 2) d.paretoShape = 0.0;
+        else if (levels.size() >= kMinimumTailLevels) d.paretoShape = generalisedParetoShape(exceedances);
     }
     return d;
 }

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,11 @@ struct FlatMeasureSettings {
     double targetEnergy = 0.0;        ///< the shear's ⟨E_IS⟩ [J]
     Index bootstrap = 200;            ///< replicas over blocks
     std::uint64_t seed = 1;
-    Index curvePoints = 41;           ///< points of ⟨E⟩_flat(X), log-spaced over the rungs' range × [1/30, 30]
+    Index curvePoints = 41;           ///< points of ⟨E⟩_flat(X), log-spaced over the rungs' range × [1/30, 30] ...
+    std::vector<double> curveCompactivity; ///< ... or these X [J] when given
+    /// The basin model's own uncertainty: when set, bootstrap replica r uses perturbedBasin(r) (a
+    /// draw of ln z from its error, e.g. of the thermodynamic integration) instead of logBasin.
+    std::function<Eigen::MatrixXd(Index replica)> perturbedBasin;
     Index densityBins = 24;           ///< bins of ln Ω(E) over the sampled energies
     observe::ImportanceThresholds thresholds;
     double minOverlap = 0.03;         ///< scalar MBAR overlap of the rungs below which nothing is determined
@@ -79,6 +84,7 @@ struct FlatMeasureEstimate {
     // Curves for the report.
     std::vector<double> curveCompactivity;   ///< X [J]
     std::vector<Bootstrapped> curveEnergy;   ///< ⟨E⟩_flat,X [J]
+    std::vector<observe::ImportanceDiagnostics> curveDiagnostics; ///< of the flat weights at each X
     std::vector<double> densityEnergy;       ///< bin centres [J]
     std::vector<Bootstrapped> logDensity;    ///< ln Ω(E) + const per bin [ln(1/J)]
     std::vector<double> densityEffectiveSamples; ///< Kish ESS of the flat (X → ∞) weights in each bin

@@ -21,7 +21,7 @@ struct ImportanceDiagnostics {
     Index samples = 0;
     double effectiveSamples = 0.0; ///< (Σw)²/Σw² (Kish)
     double largestShare = 0.0;     ///< max w / Σw
-    double paretoShape = 0.0;      ///< k̂ of the generalised Pareto fit to the largest weights (NaN below 10 tail samples)
+    double paretoShape = 0.0;      ///< k̂ of the generalised Pareto fit to the largest weights (NaN below 10 tail samples or 10 distinct tail values)
     Index tailSamples = 0;         ///< M = min(n/5, 3√n) largest weights in the fit
 };
 
