@@ -8,7 +8,10 @@ add_library(compare_lib STATIC
   inputs.cpp
   comparison.cpp
   convergence.cpp
+  flat_measure_analysis.cpp
   report.cpp
+  report_format.cpp
+  flat_measure_report.cpp
 )
 target_include_directories(compare_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(compare_lib PUBLIC grantherm::core PRIVATE GSL::gsl)

@@ -190,6 +190,10 @@ ShearInput readShear(const std::string& path, EnergyKind kind)
         s.prefixTime = f.readDoubles("/results/error_vs_time/time").values;
         s.prefixEffectiveTemperatureError = f.readDoubles("/results/error_vs_time/T_eff_err").values;
     }
+    if (kind == EnergyKind::Inherent && f.hasObject("/observables/inherent_shear_stress/value")) {
+        s.inherentPressure = f.readDoubles("/observables/inherent_pressure/value").values;
+        s.inherentShearStress = f.readDoubles("/observables/inherent_shear_stress/value").values;
+    }
     if (s.energy.size() < 4)
         throw core::InputError(path + ": " + series + " holds " + std::to_string(s.energy.size()) +
                                " samples; at least 4 are needed");
@@ -233,16 +237,77 @@ AnnealInput readAnneal(const std::string& path, EnergyKind kind, core::Index ens
     return a;
 }
 
-AnnealInput readEnsemble(const std::string& path, core::Index blocks)
+namespace {
+
+/// The quenches of the production after measure.discard, split into `blocks` consecutive blocks
+/// (the remainder at the end dropped): per block, the quench (frame) indices.
+std::vector<std::vector<std::size_t>> ensembleBlocks(const core::io::H5File& f, const std::string& path, core::Index blocks)
 {
     if (blocks < 2) throw core::InputError("--ensemble-blocks = " + std::to_string(blocks) + " is out of range; allowed: >= 2");
+    const std::vector<std::int64_t> step = f.readInts("/ladder/inherent/E_inherent/step").values;
+    const double discard = parameter(f, path, "measure.discard");
+    const double steps = parameter(f, path, "run.steps");
+    std::vector<std::size_t> kept;
+    for (std::size_t q = 0; q < step.size(); ++q)
+        if (static_cast<double>(step[q]) > discard * steps) kept.push_back(q);
+    const std::size_t perBlock = kept.size() / static_cast<std::size_t>(blocks);
+    if (perBlock < 2)
+        throw core::InputError(path + ": " + std::to_string(kept.size()) + " quenches after measure.discard, too few for " +
+                               std::to_string(blocks) + " blocks of at least 2 (--ensemble-blocks)");
+    std::vector<std::vector<std::size_t>> out(static_cast<std::size_t>(blocks));
+    for (std::size_t b = 0; b < out.size(); ++b)
+        out[b].assign(kept.begin() + static_cast<std::ptrdiff_t>(b * perBlock), kept.begin() + static_cast<std::ptrdiff_t>((b + 1) * perBlock));
+    return out;
+}
+
+void requireCanonicalEnsemble(const core::io::H5File& f, const std::string& path)
+{
+    const std::string mode = f.stringAttribute("/ladder", "mode");
+    if (mode != "canonical")
+        throw core::InputError(path + ": replica_exchange mode " + mode + "; compare takes the canonical mode (the inherent-structure ensemble)");
+}
+
+} // namespace
+
+EnsembleQuenches readEnsembleQuenches(const std::string& path, core::Index blocks)
+{
+    const core::io::H5File f = core::io::H5File::openReadOnly(path);
+    checkKind(f, path, "replica_exchange");
+    requireCanonicalEnsemble(f, path);
+    if (!f.hasObject("/ladder/inherent/log_det_hessian/value"))
+        throw core::InputError(path + ": no basin data under /ladder/inherent (the flat measure needs replica_exchange measure.basins = 1)");
+    EnsembleQuenches out;
+    out.path = path;
+    out.temperatureUnit = f.doubleAttribute("/ladder", "temperature_unit");
+    out.temperatures = f.readDoubles("/ladder/temperature").values;
+    out.meanEnergy = f.readDoubles("/results/E").values;
+    const std::size_t rungs = out.temperatures.size();
+    const auto read = [&](const char* name) {
+        std::vector<double> v = f.readDoubles(std::string("/ladder/inherent/") + name + "/value").values;
+        if (v.size() % rungs != 0) throw core::InputError(path + ": /ladder/inherent/" + std::string(name) + " does not hold one value per rung and quench");
+        return v;
+    };
+    const std::vector<double> energy = read("E_inherent"), kind = read("basin_kind"), logDet = read("log_det_hessian"),
+                              modes = read("modes"), rattlers = read("rattlers"), cage = read("log_cage_volume"), pressure = read("pressure"),
+                              shear = read("shear_stress");
+    const auto blocked = ensembleBlocks(f, path, blocks);
+    for (std::size_t b = 0; b < blocked.size(); ++b)
+        for (const std::size_t q : blocked[b])
+            for (std::size_t k = 0; k < rungs; ++k) {
+                const std::size_t i = q * rungs + k;
+                out.quenches.push_back({static_cast<core::Index>(k), static_cast<core::Index>(b), energy[i], static_cast<int>(kind[i]), logDet[i],
+                                        static_cast<core::Index>(modes[i]), static_cast<core::Index>(rattlers[i]), cage[i], pressure[i], shear[i]});
+            }
+    return out;
+}
+
+AnnealInput readEnsemble(const std::string& path, core::Index blocks)
+{
     const core::io::H5File f = core::io::H5File::openReadOnly(path);
     AnnealInput a;
     readIdentity(f, path, "replica_exchange", a);
     a.program = "replica_exchange";
-    const std::string mode = f.stringAttribute("/ladder", "mode");
-    if (mode != "canonical")
-        throw core::InputError(path + ": replica_exchange mode " + mode + "; compare takes the canonical mode (the inherent-structure ensemble)");
+    requireCanonicalEnsemble(f, path);
     a.temperatureUnit = f.doubleAttribute("/ladder", "temperature_unit");
     const std::vector<double> temperature = f.readDoubles("/ladder/temperature").values;
     const std::vector<double> energy = f.readDoubles("/ladder/inherent/E_inherent/value").values;
@@ -254,21 +319,14 @@ AnnealInput readEnsemble(const std::string& path, core::Index blocks)
     const double discard = parameter(f, path, "measure.discard");
     const double steps = parameter(f, path, "run.steps");
     // The quenches of the production after the discarded start, as replica_exchange's own averages.
-    std::vector<std::size_t> kept;
-    for (std::size_t q = 0; q < step.size(); ++q)
-        if (static_cast<double>(step[q]) > discard * steps) kept.push_back(q);
-    const std::size_t perBlock = kept.size() / static_cast<std::size_t>(blocks);
-    if (perBlock < 2)
-        throw core::InputError(path + ": " + std::to_string(kept.size()) + " quenches after measure.discard, too few for " +
-                               std::to_string(blocks) + " blocks of at least 2 (--ensemble-blocks)");
+    const auto blocked = ensembleBlocks(f, path, blocks);
     for (core::Index b = 0; b < blocks; ++b) {
         const std::string trunk = path + ":block" + std::to_string(b);
         ++a.trunks;
         for (std::size_t k = 0; k < rungs; ++k) {
             double sum = 0.0;
             std::size_t n = 0;
-            for (std::size_t i = static_cast<std::size_t>(b) * perBlock; i < static_cast<std::size_t>(b + 1) * perBlock; ++i) {
-                const std::size_t q = kept[i];
+            for (const std::size_t q : blocked[static_cast<std::size_t>(b)]) {
                 if (converged[q * rungs + k] < 0.5) continue;
                 sum += energy[q * rungs + k];
                 ++n;

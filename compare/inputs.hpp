@@ -43,6 +43,9 @@ struct ShearInput {
     double shearRate = 0.0;               ///< /results/shear_rate [1/s]
     std::vector<double> prefixTime;       ///< /results/error_vs_time/time: run-time prefixes [s] (may be empty)
     std::vector<double> prefixEffectiveTemperatureError; ///< T_eff_err on each prefix [J]
+    /// The inherent structures' contact pressure and residual σ_xy, at the times of `energy`
+    /// (inherent kind, shear_md since the flat measure; empty otherwise) [Pa].
+    std::vector<double> inherentPressure, inherentShearStress;
 };
 
 /// E along one annealing path (edwards_anneal /paths/<name>/{T_aux,E}/value), for the paper's
@@ -92,6 +95,34 @@ AnnealInput readAnneal(const std::string& path, EnergyKind kind = EnergyKind::El
 /// @throws core::InputError naming the file: `program` ≠ replica_exchange, not the canonical mode,
 ///         fewer than 2 quenches per block at some rung, blocks < 2
 AnnealInput readEnsemble(const std::string& path, core::Index blocks);
+
+/// One quenched minimum of a replica_exchange run with measure.basins (its harmonic basin and stress).
+struct EnsembleQuench {
+    core::Index rung = 0;
+    core::Index block = 0;          ///< the block of the production it falls in (readEnsemble's blocks)
+    double energy = 0.0;      ///< E_IS [J]
+    int kind = 0;             ///< core::edwards::BasinKind as a number (0 minimum)
+    double logDetHessian = 0.0; ///< L, backbone ln det′H (H in N/m)
+    core::Index modes = 0;
+    core::Index rattlers = 0;
+    double logCageVolume = 0.0; ///< Σ ln(v_cage / m³)
+    double pressure = 0.0;    ///< [Pa]
+    double shearStress = 0.0; ///< [Pa]
+};
+
+/// Every quench of a canonical replica_exchange file after its measure.discard, in the blocks of
+/// readEnsemble (the same split, so that the flat measure and the ensemble curve share trunks).
+struct EnsembleQuenches {
+    std::string path;
+    std::vector<double> temperatures; ///< of the rungs [J]
+    double temperatureUnit = 0.0;     ///< [J]
+    std::vector<double> meanEnergy;   ///< ⟨E⟩ of the sampled configurations at each rung (/results/E) [J]
+    std::vector<EnsembleQuench> quenches;
+};
+
+/// @throws core::InputError naming the file: not a canonical replica_exchange file, no basin data
+///         (run with measure.basins = 1), or too few quenches for `blocks`
+EnsembleQuenches readEnsembleQuenches(const std::string& path, core::Index blocks);
 
 /// @throws core::InputError when two inputs differ in particle count or in φ (by more than 1e-3
 ///         absolute: the packing protocol stops within 1e-4 of its target)

@@ -2,6 +2,8 @@
 /// compare: the ergodicity test X_E ≈ T_eff from shear_md and edwards_anneal outputs, as a report.
 #include "comparison.hpp"
 #include "convergence.hpp"
+#include "flat_measure_analysis.hpp"
+#include "flat_measure_report.hpp"
 #include "inputs.hpp"
 #include "report.hpp"
 
@@ -28,6 +30,11 @@ constexpr const char* kUsage =
     "  --anneal-heating FILE  the same T* reached by heating (tools/heating_ladder.sh): the hysteresis check\n"
     "  --target-strain S  extrapolate the error bars to a shear run of strain S (the paper-length study)\n"
     "  --target-seeds K   ... and to K seeds per T* (default: as given)\n"
+    "  --paper-method-summary FILE  summary.json of the Makse-Kurchan protocol's report, shown beside the\n"
+    "                     flat measure and the inherent-structure ensemble (its directory relative to --out:\n"
+    "                     --paper-method-dir, default paper-method)\n"
+    "  --paper-method-dir D  where that report lies, relative to --out (for the link)\n"
+    "  --flat-bootstrap N bootstrap replicas of the flat measure over the ensemble's blocks (200)\n"
     "  --out DIR          report directory: summary.json, report.md, index.html, figures (PNG, SVG);\n"
     "                     written to DIR.tmp and renamed, so a failed run leaves no DIR\n"
     "  --energy KIND      elastic (default): E as sampled (elastic_energy, each leaf's E_final), the\n"
@@ -75,6 +82,8 @@ int main(int argc, char** argv)
 {
     namespace fs = std::filesystem;
     std::vector<std::string> shearPaths, annealPaths, shorterPaths, heatingPaths;
+    std::string paperMethodSummary, paperMethodDir = "paper-method";
+    core::Index flatBootstrap = 200;
     compare::ReportContext context;
     std::string out;
     compare::ComparisonSettings settings;
@@ -100,6 +109,9 @@ int main(int argc, char** argv)
             else if (key == "--ensemble-blocks") ensembleBlocks = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--target-strain") context.targetStrain = parseNumber(key, value);
             else if (key == "--target-seeds") context.targetSeeds = static_cast<core::Index>(parseNumber(key, value));
+            else if (key == "--paper-method-summary") paperMethodSummary = value;
+            else if (key == "--paper-method-dir") paperMethodDir = value;
+            else if (key == "--flat-bootstrap") flatBootstrap = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--out") out = value;
             else if (key == "--energy") {
                 if (value == "inherent") settings.energy = compare::EnergyKind::Inherent;
@@ -120,6 +132,7 @@ int main(int argc, char** argv)
         if (!(settings.confidence > 0.0 && settings.confidence < 1.0))
             throw core::InputError("--confidence must be in (0, 1)");
         if (settings.replicas < 2) throw core::InputError("--bootstrap must be >= 2");
+        if (flatBootstrap < 2) throw core::InputError("--flat-bootstrap must be >= 2");
         if (!(context.targetStrain >= 0.0) || !std::isfinite(context.targetStrain)) throw core::InputError("--target-strain must be >= 0");
         if (context.targetSeeds < 0) throw core::InputError("--target-seeds must be >= 0");
         const fs::path parent = fs::absolute(fs::path(out)).parent_path();
@@ -155,6 +168,20 @@ int main(int argc, char** argv)
                                                      heating, test);
             context.convergence = &*convergence;
         }
+        // The flat measure, the paper's, from the ensemble's minima (replica_exchange with basins).
+        std::optional<compare::FlatMeasureAnalysis> flat;
+        if (!c.anneal.empty() && c.anneal.front().program == "replica_exchange") {
+            try {
+                std::vector<compare::EnsembleQuenches> files;
+                for (const auto& p : annealPaths) files.push_back(compare::readEnsembleQuenches(p, ensembleBlocks));
+                flat = compare::analyseFlatMeasure(files, c, flatBootstrap, settings.seed);
+                context.flat = &*flat;
+            } catch (const core::InputError& e) {
+                context.flatNote = e.what();
+            }
+        }
+        if (!paperMethodSummary.empty())
+            context.paperMethod = compare::readMeasureSummary(paperMethodSummary, "Makse–Kurchan protocol (the paper's method)", paperMethodDir);
         // The control: the same test on the other energy, when both sides carry it.
         compare::ComparisonSettings other = settings;
         other.energy = settings.energy == compare::EnergyKind::Elastic ? compare::EnergyKind::Inherent : compare::EnergyKind::Elastic;
@@ -187,9 +214,11 @@ int main(int argc, char** argv)
             fs::remove_all(tmp);
             throw;
         }
-        std::cout << std::setprecision(4) << "X_E = " << c.compactivity.value << " +- " << c.compactivity.standardError
+        const bool ensemble = !c.anneal.empty() && c.anneal.front().program == "replica_exchange";
+        if (ensemble) std::cout << compare::flatMeasureLine(c, flat ? &*flat : nullptr, context.flatNote) << "\n";
+        std::cout << std::setprecision(4) << (ensemble ? "thermal inherent-structure ensemble: X_IS = " : "X_E = ") << c.compactivity.value << " +- " << c.compactivity.standardError
                   << " J   T_eff = " << c.effectiveTemperature << " +- " << c.effectiveTemperatureError
-                  << " J   X_E/T_eff = " << c.ratio.value << " +- " << c.ratio.standardError << "\n"
+                  << (ensemble ? " J   X_IS/T_eff = " : " J   X_E/T_eff = ") << c.ratio.value << " +- " << c.ratio.standardError << "\n"
                   << "verdict: " << c.verdict.outcome << " at " << 100.0 * c.verdict.confidence << "% confidence (compared on "
                   << compare::nameOf(settings.energy) << " energies; the shear energy lies " << c.shearEnergyPosition
                   << " the ladder's range)"

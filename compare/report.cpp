@@ -3,6 +3,7 @@
 #include "report.hpp"
 
 #include "convergence.hpp"
+#include "report_format.hpp"
 
 #include "core/types.hpp"
 
@@ -28,40 +29,6 @@ namespace {
 bool fromEnsemble(const Comparison& c)
 {
     return !c.anneal.empty() && c.anneal.front().program == "replica_exchange";
-}
-
-std::ofstream openOut(const std::string& path)
-{
-    std::ofstream out(path);
-    if (!out) throw core::InputError("cannot write " + path);
-    out << std::setprecision(10);
-    return out;
-}
-
-// JSON has no NaN: a non-finite number is written as null.
-std::string number(double x)
-{
-    if (!std::isfinite(x)) return "null";
-    std::ostringstream s;
-    s << std::setprecision(12) << x;
-    return s.str();
-}
-
-std::string quoted(const std::string& s)
-{
-    std::string q = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') q += '\\';
-        q += c;
-    }
-    return q + "\"";
-}
-
-std::string withError(double x, double e)
-{
-    std::ostringstream s;
-    s << std::setprecision(4) << x << " ± " << std::setprecision(2) << e;
-    return s.str();
 }
 
 /// The errors of a longer study, from the error-against-run-time scaling: statistical errors fall
@@ -132,59 +99,6 @@ Extrapolation extrapolate(const Comparison& c, const ReportContext& ctx)
     return e;
 }
 
-/// A table written as Markdown or as an HTML <table>.
-class Table {
-public:
-    explicit Table(std::vector<std::string> header) : header_(std::move(header)) {}
-    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
-    std::string text(bool html) const
-    {
-        std::ostringstream t;
-        if (html) {
-            t << "<table>\n<tr>";
-            for (const auto& h : header_) t << "<th>" << h << "</th>";
-            t << "</tr>\n";
-            for (const auto& r : rows_) {
-                t << "<tr>";
-                for (const auto& cell : r) t << "<td>" << cell << "</td>";
-                t << "</tr>\n";
-            }
-            t << "</table>\n";
-            return t.str();
-        }
-        t << "|";
-        for (const auto& h : header_) t << " " << h << " |";
-        t << "\n|";
-        for (std::size_t k = 0; k < header_.size(); ++k) t << "---|";
-        t << "\n";
-        for (const auto& r : rows_) {
-            t << "|";
-            for (const auto& cell : r) t << " " << cell << " |";
-            t << "\n";
-        }
-        return t.str() + "\n";
-    }
-
-private:
-    std::vector<std::string> header_;
-    std::vector<std::vector<std::string>> rows_;
-};
-
-std::string show(double x, int digits = 4)
-{
-    if (!std::isfinite(x)) return "—";
-    std::ostringstream s;
-    s << std::setprecision(digits) << x;
-    return s.str();
-}
-
-std::string interval(double lo, double hi)
-{
-    std::ostringstream s;
-    s << "[" << show(lo) << ", " << show(hi) << "]";
-    return s.str();
-}
-
 /// The energy scale P d_L³ of the dimensionless groups T_eff/(P d³) and X_E/(P d³) [J].
 double energyScale(const Comparison& c)
 {
@@ -193,20 +107,20 @@ double energyScale(const Comparison& c)
 }
 
 /// One sentence on what the verdict rests on, including the case without X_E.
-std::string verdictSentence(const Comparison& c)
+std::string verdictSentence(const Comparison& c, const std::string& x = "X_E")
 {
     std::ostringstream r;
     r << std::setprecision(4);
     if (c.shearEnergyPosition == "above")
         r << "⟨E⟩_shear lies above E_final(T*) at every T* of the ladder (up to " << c.ladder.back().tStar
           << " J = " << c.ladder.back().tStar / c.effectiveTemperature
-          << " T_eff): no T* of the ladder reproduces the shear energy, so X_E is undetermined here";
+          << " T_eff): no T* of the ladder reproduces the shear energy, so " << x << " is undetermined here";
     else if (c.shearEnergyPosition == "below")
         r << "⟨E⟩_shear lies below E_final(T*) at every T* of the ladder (down to " << c.ladder.front().tStar
           << " J = " << c.ladder.front().tStar / c.effectiveTemperature
-          << " T_eff): no T* of the ladder reproduces the shear energy, so X_E is undetermined here";
+          << " T_eff): no T* of the ladder reproduces the shear energy, so " << x << " is undetermined here";
     else
-        r << "X_E/T_eff = " << withError(c.ratio.value, c.ratio.standardError) << ", z = " << show(c.verdict.zScore, 3)
+        r << x << "/T_eff = " << withError(c.ratio.value, c.ratio.standardError) << ", z = " << show(c.verdict.zScore, 3)
           << " against the critical " << show(c.verdict.zCritical, 3);
     return r.str();
 }
@@ -400,7 +314,11 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
       << "  \"verdict\": " << quoted(c.verdict.outcome) << ",\n"
       << "  \"confidence\": " << number(c.verdict.confidence) << ",\n"
       << "  \"z_score\": " << number(c.verdict.zScore) << ",\n"
-      << "  \"measure\": \"Makse-Kurchan: exp(-E/T*) over stationary points of E weighted by 1/|det H| (physics.md 6.3, 9)\",\n"
+      << "  \"measure\": "
+      << quoted(fromEnsemble(c) ? "thermal inherent-structure ensemble: minima of E weighted by their basins' Boltzmann integral at T* "
+                                  "(X_E here is X_IS; the flat measure is under measures.flat)"
+                                : "Makse-Kurchan: exp(-E/T*) over stationary points of E weighted by 1/|det H| (physics.md 6.3, 9)")
+      << ",\n"
       << "  \"energy\": " << quoted(c.shear.front().energyName) << ",\n"
       << "  \"shear_energy_position\": " << quoted(c.shearEnergyPosition) << ",\n"
       << "  \"dimensionless\": {\"energy_scale_P_d3\": " << number(energyScale(c)) << ", \"T_eff\": "
@@ -463,6 +381,7 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
           << ", \"X_E_err\": " << number(e.compactivityError) << ", \"ratio_err\": " << number(e.ratioError)
           << ", \"T_eff_err_at_measured_slope\": " << number(e.effectiveTemperatureErrorAtSlope) << ", \"measured_slope\": " << number(e.logSlope)
           << ", \"X_E_err_ladder_now\": " << number(e.ladderPart) << ", \"X_E_err_shear_now\": " << number(e.shearPart) << "},\n";
+    if (fromEnsemble(c)) writeFlatMeasureJson(j, c, ctx.flat, ctx.flatNote, ctx.paperMethod);
     j << "  \"inputs\": [";
     bool first = true;
     for (const ShearInput& s : c.shear) {
@@ -496,11 +415,18 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
     const std::string leafEnergy = inherent ? "E_inherent" : "E_final"; // what each leaf contributes
     std::ostringstream r;
     r << std::setprecision(4);
-    r << (html ? "<h1>" : "# ") << "Ergodicity test: compactivity X_E against T_eff" << (html ? "</h1>\n" : "\n\n");
+    const bool ensemble = fromEnsemble(c);
+    // An ensemble's crossing is X_IS, the compactivity of the thermal inherent-structure ensemble;
+    // X_E is the flat measure's, which leads.
+    const std::string x = ensemble ? "X_IS" : "X_E";
+    r << (html ? "<h1>" : "# ") << (ensemble ? "Ergodicity test: three measures against T_eff" : "Ergodicity test: compactivity X_E against T_eff")
+      << (html ? "</h1>\n" : "\n\n");
+    if (ensemble) r << measuresText(c, ctx.flat, ctx.flatNote, ctx.paperMethod, html);
     {
         std::ostringstream v;
-        v << "Verdict: " << bold(c.verdict.outcome) << " at " << 100.0 * c.verdict.confidence << "% confidence. "
-          << verdictSentence(c) << ". Both sides are compared on " << energy << ".";
+        v << (ensemble ? "On the thermal inherent-structure ensemble (X_IS): verdict " : "Verdict: ") << bold(c.verdict.outcome) << " at "
+          << 100.0 * c.verdict.confidence << "% confidence. "
+          << verdictSentence(c, x) << ". Both sides are compared on " << energy << ".";
         if (ctx.convergence) {
             const ConvergenceVerdict& cv = ctx.convergence->verdict;
             if (cv.outcome == ConvergenceOutcome::NotConverged)
@@ -516,14 +442,14 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
     // The answer first: the verdict, then the two figures it rests on, then the numbers.
     const std::string over = fromEnsemble(c) ? " of the ensemble over its blocks" : " over the seeds";
     const std::string each = fromEnsemble(c) ? "every block and rung of the ensemble" : "every annealed leaf";
-    r << figure("energy_curve", leafEnergy + "(T*)" + over + " with the interpolant, ⟨E⟩_shear and X_E marked");
+    r << figure("energy_curve", leafEnergy + "(T*)" + over + " with the interpolant, ⟨E⟩_shear and " + x + " marked");
     r << figure("energy_distribution",
                 "Shear energy distribution (bin errors from block averages) with the " + leafEnergy + " of " + each);
     Table key({"quantity", "value", "standard error", "unit", "/(P d_L³)"});
     key.add({"T_eff (" + c.shear.front().effectiveTemperatureName + ")", show(c.effectiveTemperature), show(c.effectiveTemperatureError, 2), "J",
              show(c.effectiveTemperature / scale, 3)});
-    key.add({"X_E", show(c.compactivity.value), show(c.compactivity.standardError, 2), "J", show(c.compactivity.value / scale, 3)});
-    key.add({"X_E/T_eff", show(c.ratio.value), show(c.ratio.standardError, 2), "1", ""});
+    key.add({x, show(c.compactivity.value), show(c.compactivity.standardError, 2), "J", show(c.compactivity.value / scale, 3)});
+    key.add({x + "/T_eff", show(c.ratio.value), show(c.ratio.standardError, 2), "1", ""});
     key.add({"⟨E⟩_shear", show(c.distribution.mean), show(c.distribution.meanError, 2), "J", ""});
     key.add({"width (sd) of E_shear", show(c.distribution.width), "", "J", ""});
     key.add({"central " + show(100.0 * c.distribution.coverage, 3) + "% of E_shear",
@@ -534,16 +460,16 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
     r << key.text(html);
     {
         std::ostringstream m;
-        m << "X_E: bootstrap over the seeds of every T* and " << c.shearBlockMeans.size() << " shear blocks, " << c.compactivity.replicas
+        m << x << ": bootstrap over the seeds of every T* and " << c.shearBlockMeans.size() << " shear blocks, " << c.compactivity.replicas
           << " replicas, " << c.compactivity.failedReplicas << " without a root; the first " << 100.0 * c.settings.discard
           << "% of each shear series is dropped as the transient. E_final(T*) is interpolated in ln T* (" << c.curveMethod << ")."
-          << " The ratio's error treats X_E and T_eff as independent; both use the same shear run, and a correlation between "
-             "⟨E⟩_shear and T_eff could change σ(X_E/T_eff) by at most "
-          << show(100.0 * correlationBound(c), 2) << "% (X_E's error from the shear blocks against the whole).";
+          << " The ratio's error treats " << x << " and T_eff as independent; both use the same shear run, and a correlation between "
+             "⟨E⟩_shear and T_eff could change σ(" << x << "/T_eff) by at most "
+          << show(100.0 * correlationBound(c), 2) << "% (" << x << "'s error from the shear blocks against the whole).";
         r << paragraph(m.str());
     }
     const std::vector<EndStateCount> classes = endStateCounts(c);
-    const bool ensemble = fromEnsemble(c);
+    if (ensemble && ctx.flat) r << flatMeasureSections(c, *ctx.flat, html);
     if (ensemble) {
         r << paragraph("Measure tested: the " + bold("inherent-structure ensemble") +
                        " at temperature T*, P(ν) ∝ ∫ over the basin of ν of e^(−E/T*) — the mechanically stable packings (minima "
@@ -579,7 +505,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
     if (ctx.shorter || ctx.convergence) r << heading("Convergence in annealing length and hysteresis");
     if (ctx.shorter) {
         const Comparison& k = *ctx.shorter;
-        Table t({"ladder", "X_E [J]", "X_E/T_eff", "⟨E⟩_shear against the ladder", "verdict"});
+        Table t({"ladder", x + " [J]", x + "/T_eff", "⟨E⟩_shear against the ladder", "verdict"});
         t.add({"this one", withError(c.compactivity.value, c.compactivity.standardError), withError(c.ratio.value, c.ratio.standardError),
                c.shearEnergyPosition, c.verdict.outcome});
         t.add({"the cheaper protocol", withError(k.compactivity.value, k.compactivity.standardError),
@@ -611,13 +537,13 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         std::ostringstream m;
         m << "Statistical errors fall as (run time)^(−1/2) and (seeds)^(−1/2); shear_md's measured slope of ln σ(T_eff) against ln t "
              "over the later half of the run is "
-          << show(e.logSlope, 2) << ". X_E's error now splits into " << show(e.ladderPart, 2) << " J from the ladder's seeds and "
+          << show(e.logSlope, 2) << ". " << x << "'s error now splits into " << show(e.ladderPart, 2) << " J from the ladder's seeds and "
           << show(e.shearPart, 2) << " J from the shear blocks.";
         m << " If σ(T_eff) kept shrinking at that measured slope instead of −½, it would be " << show(e.effectiveTemperatureErrorAtSlope, 2)
           << " J at the target: the −½ law is the statistical limit, reached only once the errors are dominated by independent "
              "blocks (a mobility error that does not shrink, e.g. from slow drifts of the probe response, keeps the slope above −½).";
         r << paragraph(m.str());
-        Table t({"", "shear time [s]", "strain", "seeds per T*", "σ(T_eff) [J]", "σ(X_E) [J]", "σ(X_E/T_eff)"});
+        Table t({"", "shear time [s]", "strain", "seeds per T*", "σ(T_eff) [J]", "σ(" + x + ") [J]", "σ(" + x + "/T_eff)"});
         t.add({"this study", show(e.runTime, 3), show(e.runTime * c.shear.front().shearRate, 3), std::to_string(e.seeds),
                show(c.effectiveTemperatureError, 2), show(c.compactivity.standardError, 2), show(c.ratio.standardError, 2)});
         t.add({"paper length", show(e.targetTime, 3), show(ctx.targetStrain, 3), std::to_string(e.targetSeeds),
@@ -640,7 +566,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
     r << heading("More figures");
     r << figure("annealing_paths", "E as sampled against T_aux along every annealing path, with the shear distribution of the compared "
                                    "energy beside it on the same E axis (the paper's annealing figure)");
-    r << figure("error_vs_time", "Relative standard errors of T_eff (shear_md's prefixes) and of X_E (the bootstrap on prefixes of "
+    r << figure("error_vs_time", "Relative standard errors of T_eff (shear_md's prefixes) and of " + x + " (the bootstrap on prefixes of "
                                  "the shear run) against simulated run time");
     r << heading("Inputs");
     std::ostringstream in;
@@ -713,7 +639,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
         errorPlot = "plot ";
         if (errorPoints[0] > 0) errorPlot += "\"error_vs_time.dat\" index 0 u 1:2 w lp pt 7 t \"T_{eff}\"";
         if (errorPoints[0] > 0 && errorPoints[1] > 0) errorPlot += ", ";
-        if (errorPoints[1] > 0) errorPlot += "\"error_vs_time.dat\" index 1 u 1:2 w lp pt 5 t \"X_E\"";
+        if (errorPoints[1] > 0) errorPlot += std::string("\"error_vs_time.dat\" index 1 u 1:2 w lp pt 5 t \"") + (fromEnsemble(c) ? "X_{IS}" : "X_E") + "\"";
     }
     // One gnuplot script, run once per terminal: the same figures as PNG and SVG.
     std::ofstream g = openOut(dir + "/figures.gp");
@@ -773,7 +699,7 @@ void writeFigures(const Comparison& c, const std::string& dir)
       << "  if (Teff > 0) { set arrow 3 from Teff, graph 0 to Teff, graph 1 nohead lc rgb \"#208020\" dt 2 } else { unset arrow 3 }\n"
       << "  plot \"energy_curve.dat\" u 1:2:3 w yerrorbars pt 7 lc rgb \"black\" t \"mean ± SE over " << (fromEnsemble(c) ? "blocks" : "seeds") << "\", \\\n"
       << "       \"energy_curve_interpolant.dat\" w l lc rgb \"black\" t \"" << c.curveMethod << " interpolant\", \\\n"
-      << "       NaN w l lc rgb \"#3060c0\" t \"<E>_{shear}\", NaN w l lc rgb \"#c03020\" lw 2 t \"X_E\", \\\n"
+      << "       NaN w l lc rgb \"#3060c0\" t \"<E>_{shear}\", NaN w l lc rgb \"#c03020\" lw 2 t \"" << (fromEnsemble(c) ? "X_{IS}" : "X_E") << "\", \\\n"
       << "       NaN w l lc rgb \"#208020\" dt 2 t \"T_{eff}\"\n"
       << "  unset arrow 1; unset arrow 2; unset arrow 3; unset logscale x; set format x \"%g\"\n"
       // The paper's annealing figure: E against T_aux along each path (T_aux falls to the right),

@@ -4,7 +4,9 @@
 
 #include "comparison.hpp"
 #include "convergence.hpp"
+#include "flat_measure_report.hpp"
 
+#include <optional>
 #include <string>
 
 namespace compare {
@@ -19,6 +21,9 @@ struct ReportContext {
     const ConvergenceAssessment* convergence = nullptr; ///< against the shorter ladder and heating (null: neither given)
     double targetStrain = 0.0;           ///< extrapolate the errors to a shear run of this strain (0: no extrapolation)
     Index targetSeeds = 0;               ///< ... and to this many seeds per T* (0: as now)
+    const FlatMeasureAnalysis* flat = nullptr; ///< the flat measure from the ensemble's minima (null: not computed)
+    std::string flatNote;                ///< why it was not computed
+    std::optional<OtherMeasure> paperMethod; ///< the Makse–Kurchan protocol's answer, beside the others
 };
 
 /// Writes into the existing directory `dir`: summary.json, report.md, index.html, the figure data

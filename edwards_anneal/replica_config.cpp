@@ -34,6 +34,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"measure.quench-tolerance", "", "0 < tol < 1 (FIRE stops at max|F| < tol <F_n>)"},
         {"measure.quench-max-steps", "", ">= 1"},
         {"measure.discard", "", "0 <= fraction < 1 (of the production, dropped from the averages)"},
+        {"measure.basins", "", "0 or 1 (1: ~40 ms more per quench at N = 200; canonical mode)"},
         {"sampler.c-J", "m/N", ">= 0 (makse-kurchan; 0: 1/<k_n> of the packing; canonical uses 0)"},
         {"sampler.friction-ratio", "", "0 < gamma/omega_max <= 1"},
         {"sampler.omega-dt", "", "0 < omega_max dt <= 0.5"},
@@ -79,6 +80,7 @@ po::options_description describe(ReplicaConfig& c)
     key("measure.quench-tolerance", &c.quenchTolerance, "force tolerance of the quench, relative to <F_n>");
     key("measure.quench-max-steps", &c.quenchMaxSteps, "FIRE steps after which a quench counts as not converged");
     key("measure.discard", &c.discard, "fraction of the production discarded from the averages (equilibration)");
+    key("measure.basins", &c.basins, "the harmonic basin of every quenched minimum: backbone ln det'H, modes, rattlers, cages, stress (the flat measure's input)");
     key("sampler.c-J", &c.jammedCoefficient, "c_J of E_J = c_J sum_i |F_i|^2");
     key("sampler.friction-ratio", &c.frictionRatio, "Langevin friction gamma in units of omega_max");
     key("sampler.omega-dt", &c.omegaDt, "omega_max dt at every re-check of the time step");
@@ -166,6 +168,7 @@ void validate(const ReplicaConfig& c)
     require(c.quenchTolerance > 0.0 && c.quenchTolerance < 1.0, "measure.quench-tolerance", c.quenchTolerance);
     require(c.quenchMaxSteps >= 1, "measure.quench-max-steps", static_cast<double>(c.quenchMaxSteps));
     require(c.discard >= 0.0 && c.discard < 1.0, "measure.discard", c.discard);
+    require(c.basins == 0 || c.basins == 1, "measure.basins", c.basins);
     require(c.jammedCoefficient >= 0.0 && std::isfinite(c.jammedCoefficient), "sampler.c-J", c.jammedCoefficient);
     require(c.frictionRatio > 0.0 && c.frictionRatio <= 1.0, "sampler.friction-ratio", c.frictionRatio);
     require(c.omegaDt > 0.0 && c.omegaDt <= 0.5, "sampler.omega-dt", c.omegaDt);

@@ -41,6 +41,7 @@ struct ReplicaConfig {
     core::Index quenchEvery = 5000;    ///< measure.quench-every [steps]
     double quenchTolerance = 1e-9;     ///< measure.quench-tolerance: max|F| < tol ⟨F_n⟩
     core::Index quenchMaxSteps = 20000; ///< measure.quench-max-steps
+    int basins = 1;                    ///< measure.basins: the Hessian, cages and stress of every quenched minimum (the flat measure's input)
     double discard = 0.2;              ///< measure.discard: fraction of the production dropped from averages
 
     double jammedCoefficient = 0.0; ///< sampler.c-J [m/N] (makse-kurchan); 0: 1/⟨k_n⟩

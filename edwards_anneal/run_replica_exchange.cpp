@@ -3,6 +3,7 @@
 /// checkpoints, and the per-temperature results.
 #include "run_replica_exchange.hpp"
 
+#include "core/edwards/basin_harmonics.hpp"
 #include "core/edwards/jammed_energy.hpp"
 #include "core/edwards/replica_exchange.hpp"
 #include "core/io/checkpoint.hpp"
@@ -13,6 +14,7 @@
 #include "core/run/progress_line.hpp"
 #include "core/run/resume_check.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -52,15 +54,26 @@ struct RungObservables {
         "time step of the replica at each rung"};
 };
 
-/// The per-rung inherent structures, under /ladder/inherent/.
+/// The per-rung inherent structures, under /ladder/inherent/: the first three always, the rest with
+/// measure.basins (core/edwards/basin_harmonics.hpp).
 struct QuenchObservables {
-    static constexpr int kCount = 3;
-    static constexpr const char* kNames[kCount] = {"E_inherent", "converged", "steps"};
-    static constexpr const char* kUnits[kCount] = {"J", "1", "1"};
+    static constexpr int kCount = 10;
+    static constexpr int kAlways = 3;
+    static constexpr const char* kNames[kCount] = {"E_inherent", "converged", "steps", "basin_kind", "log_det_hessian", "modes",
+                                                   "rattlers", "log_cage_volume", "pressure", "shear_stress"};
+    static constexpr const char* kUnits[kCount] = {"J", "1", "1", "1", "1", "1", "1", "1", "Pa", "Pa"};
     static constexpr const char* kDescriptions[kCount] = {
         "E at the minimum a FIRE quench of E reaches from a copy of the configuration at each rung",
         "1 if the quench reached max|F| < measure.quench-tolerance <F_n>, else 0",
-        "FIRE steps of the quench"};
+        "FIRE steps of the quench",
+        "what the backbone Hessian says: 0 minimum, 1 saddle (a negative mode), 2 floppy (an extra zero mode or a pressed rattler), "
+        "3 empty (no backbone); only 0 enters the flat measure",
+        "L = sum of ln(lambda / (1 N/m)) over the backbone's positive Hessian modes (rattlers and the 3 translations removed)",
+        "d = 3 x backbone spheres - 3: the backbone's vibrational modes",
+        "spheres with fewer than 4 contacts in the backbone (iterated), free in a cage",
+        "sum over the rattlers of ln(cage volume / 1 m^3)",
+        "contact pressure tr(P)/3 of the inherent structure",
+        "contact shear stress sigma_xy = -P_xy of the inherent structure"};
 };
 
 /// Ratio ⟨num⟩/⟨den⟩ with the standard error from 10 consecutive blocks (NaN below 20 samples).
@@ -268,7 +281,7 @@ private:
                                                "cumulative accepted swaps of each neighbour pair (k, k+1)"));
         quenchSeries_.push_back(&file_->series(std::string("/ladder/inherent/") + QuenchObservables::kNames[0], shape,
                                                QuenchObservables::kUnits[0], QuenchObservables::kDescriptions[0]));
-        for (int q = 1; q < QuenchObservables::kCount; ++q)
+        for (int q = 1; q < quenchCount(); ++q)
             quenchSeries_.push_back(&file_->linkedSeries(std::string("/ladder/inherent/") + QuenchObservables::kNames[q],
                                                          *quenchSeries_[0], shape, QuenchObservables::kUnits[q],
                                                          QuenchObservables::kDescriptions[q]));
@@ -366,25 +379,37 @@ private:
         series_[RungObservables::kCount + 1]->append(step, time, std::span<const double>(accepts));
     }
 
-    /// The inherent structure of a copy of every rung's configuration (the replicas are untouched).
+    int quenchCount() const { return config_.basins ? QuenchObservables::kCount : QuenchObservables::kAlways; }
+
+    /// The inherent structure of a copy of every rung's configuration (the replicas are untouched),
+    /// with its harmonic basin and stress when measure.basins is set.
     void quench(Index step)
     {
         const Index rungs = exchange_->size();
-        std::vector<double> energy(static_cast<std::size_t>(rungs)), converged(energy.size()), steps(energy.size());
+        std::vector<std::vector<double>> v(static_cast<std::size_t>(quenchCount()), std::vector<double>(static_cast<std::size_t>(rungs)));
         for (Index k = 0; k < rungs; ++k) {
             const EdwardsSampler& s = exchange_->atRung(k).sampler();
             core::ParticleSystem copy = s.particles();
             const core::minimize::InherentStructure is =
                 core::minimize::quenchToMinimum(hertz_, copy, s.box(), config_.skin, config_.quenchTolerance, config_.quenchMaxSteps);
             const auto i = static_cast<std::size_t>(k);
-            energy[i] = is.energy;
-            converged[i] = is.converged ? 1.0 : 0.0;
-            steps[i] = static_cast<double>(is.steps);
+            v[0][i] = is.energy;
+            v[1][i] = is.converged ? 1.0 : 0.0;
+            v[2][i] = static_cast<double>(is.steps);
+            if (!config_.basins) continue;
+            core::edwards::BasinParams params;
+            params.skin = config_.skin;
+            const core::edwards::BasinHarmonics b = core::edwards::analyseBasin(hertz_, copy, s.box(), params);
+            v[3][i] = is.converged ? static_cast<double>(b.kind) : static_cast<double>(core::edwards::BasinKind::Floppy);
+            v[4][i] = b.logPseudoDeterminant;
+            v[5][i] = static_cast<double>(b.modes);
+            v[6][i] = static_cast<double>(b.rattlers);
+            v[7][i] = b.logCageVolume;
+            v[8][i] = b.pressure();
+            v[9][i] = b.shearStress();
         }
         const double time = meanTime();
-        quenchSeries_[0]->append(step, time, std::span<const double>(energy));
-        quenchSeries_[1]->append(step, time, std::span<const double>(converged));
-        quenchSeries_[2]->append(step, time, std::span<const double>(steps));
+        for (int q = 0; q < quenchCount(); ++q) quenchSeries_[static_cast<std::size_t>(q)]->append(step, time, std::span<const double>(v[static_cast<std::size_t>(q)]));
     }
 
     void maybeCheckpoint()
@@ -488,6 +513,15 @@ private:
             r["quenches"].push_back(static_cast<double>(isAll.size()));
             r["quench_failures"].push_back(failures);
             r["T_conf"].push_back(tc), r["T_conf_err"].push_back(tcErr);
+            if (config_.basins) {
+                // Only minima enter the flat weights; the others are counted by kind here.
+                double kinds[4] = {0.0, 0.0, 0.0, 0.0};
+                for (const double c : column(quenchSeries_[3], k, config_.quenchEvery)) kinds[std::clamp(static_cast<int>(c), 0, 3)] += 1.0;
+                r["basin_minima"].push_back(kinds[0]);
+                r["basin_saddles"].push_back(kinds[1]);
+                r["basin_floppy"].push_back(kinds[2]);
+                r["basin_empty"].push_back(kinds[3]);
+            }
             r["temperature"].push_back(exchange_->ladder().temperature(k));
             r["samples"].push_back(static_cast<double>(column(series_[0], k, config_.sampleEvery).size()));
         }
@@ -515,6 +549,10 @@ private:
             {"T_conf_err", {"J", "standard error of T_conf from 10 blocks"}},
             {"samples", {"1", "samples of E behind each rung's averages"}},
             {"acceptance", {"1", "accepted/attempted swaps of each neighbour pair (k, k+1) over the whole production"}},
+            {"basin_minima", {"1", "quenches after measure.discard whose backbone Hessian is a minimum (the flat measure's samples)"}},
+            {"basin_saddles", {"1", "... with a negative mode (a saddle, or a quench that stopped early): never in the flat weights"}},
+            {"basin_floppy", {"1", "... with an extra zero mode, a pressed rattler or an unconverged quench: never in the flat weights"}},
+            {"basin_empty", {"1", "... without a backbone (no sphere held by 4 contacts)"}},
         };
         for (const auto& [name, values] : r) {
             const Meta& m = meta.at(name);

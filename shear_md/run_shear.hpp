@@ -16,6 +16,7 @@
 #include "core/io/h5_state_archive.hpp"
 #include "core/io/h5md_writer.hpp"
 #include "core/io/lammps_data.hpp"
+#include "core/edwards/basin_harmonics.hpp"
 #include "core/minimize/inherent_structure.hpp"
 #include "core/run/resume_check.hpp"
 #include "core/observe/block_average.hpp"
@@ -337,6 +338,9 @@ private:
         if (config_.inherentEvery > 0) {
             inherent = &writer_->observable("inherent_energy", {}, "J",
                                             "E of the inherent structure: FIRE quench of the Hertz energy of a copy of the state at fixed strain");
+            inherentPressure_ = &writer_->observable("inherent_pressure", {}, "Pa", "contact pressure tr(P)/3 of the inherent structure");
+            inherentShearStress_ = &writer_->observable("inherent_shear_stress", {}, "Pa",
+                                                        "residual contact shear stress sigma_xy = -P_xy of the inherent structure (at fixed strain)");
             inherentBlocks_.emplace(std::max<Index>(1, blockSamples / config_.inherentEvery));
             for (const double v : inherent->values()) inherentBlocks_->add(v);
         }
@@ -610,6 +614,10 @@ private:
         const core::minimize::InherentStructure is = core::minimize::quenchToMinimum(elastic, copy, sim.box(), config_.skin);
         if (!is.converged) ++unconvergedQuenches_;
         series.append(sim.stepCount(), sim.time(), &is.energy);
+        const core::Mat3 p = core::edwards::elasticPressureTensor(elastic, copy, sim.box(), config_.skin);
+        const double pressure = p.trace() / 3.0, shearStress = -p(core::kFlowAxis, core::kGradientAxis);
+        inherentPressure_->append(sim.stepCount(), sim.time(), &pressure);
+        inherentShearStress_->append(sim.stepCount(), sim.time(), &shearStress);
         inherentBlocks_->add(is.energy);
     }
 
@@ -664,6 +672,8 @@ private:
     const ShearMdConfig& config_;
     Law law_;
     std::optional<core::observe::BlockAverage> inherentBlocks_; ///< E of the inherent structures, when measured
+    core::io::Series* inherentPressure_ = nullptr;               ///< their pressure and residual σ_xy
+    core::io::Series* inherentShearStress_ = nullptr;
     core::Index unconvergedQuenches_ = 0;
     double tau_;
     ProgressLine progress_;

@@ -35,8 +35,11 @@ std::vector<bool> findBackbone(const Landscape& l, Index n)
 /// Volume [m³] of the free region around rattler r: the connected set of positions, containing its
 /// own, where it overlaps no backbone sphere. Voxels of a cube centred on the sphere, flood-filled
 /// from the centre; the cube starts at 0.04 R and doubles while the region reaches its faces, so
-/// the cage spans at least a quarter of the last cube (resolution error ~ surface × voxel). NaN when the sphere's own
-/// position is not free (it is pressed by contacts: a mechanism, not a rattler in a cage).
+/// the cage spans at least a quarter of the last cube (resolution error ~ surface × voxel); it
+/// shrinks first, by 4 at a time, while no voxel next to the centre is free (a rattler wedged
+/// within nanometres of its walls), and a region thinner than the voxels of a coarser cube keeps
+/// the finer cube's volume. NaN when even at 1e-7 R nothing is free (it is pressed by contacts: a
+/// mechanism, not a rattler in a cage).
 double cageVolume(const ParticleSystem& p, const Box& box, const std::vector<bool>& backbone, Index r, Index samplesPerAxis)
 {
     const Vec3 centre = p.position.col(r);
@@ -44,8 +47,10 @@ double cageVolume(const ParticleSystem& p, const Box& box, const std::vector<boo
     const double maxRadius = p.radius.maxCoeff();
     const Index m = samplesPerAxis;
     std::vector<PairImage> images;
-    bool refined = false;
+    bool refined = false, seeded = false;
+    double lastVolume = std::nan("");
     for (double half = 0.02 * radius; half < 0.5 * box.length().minCoeff(); half *= 2.0) {
+        if (half < 1e-7 * radius) return std::nan(""); // no free point even 1e-7 R from the centre: pressed
         // The backbone images that can reach the cube.
         struct Wall {
             Vec3 offset;    ///< backbone centre − rattler centre [m]
@@ -75,7 +80,17 @@ double cageVolume(const ParticleSystem& p, const Box& box, const std::vector<boo
             for (Index b = m / 2 - 1; b <= m / 2 && queue.empty(); ++b)
                 for (Index c = m / 2 - 1; c <= m / 2 && queue.empty(); ++c)
                     if (isFree(at(a, b, c))) queue.push_back({a, b, c});
-        if (queue.empty()) return std::nan("");
+        if (queue.empty()) {
+            // A wedged rattler's free region can be thinner than a voxel: the coarser grid sees
+            // none of it. Its volume is then at most what the last finer grid held (a thin sheet:
+            // tiny, and far below the scale of the other terms).
+            if (seeded) return lastVolume;
+            // A rattler whose contacts opened at the minimum can sit within a voxel of a wall on
+            // both sides: look closer (the loop doubles it back to a quarter).
+            half /= 8.0;
+            continue;
+        }
+        seeded = true;
         std::vector<char> state(static_cast<std::size_t>(m * m * m), 0); // 0 unseen, 1 free, 2 blocked
         const auto id = [&](Index a, Index b, Index c) { return static_cast<std::size_t>((a * m + b) * m + c); };
         Index free = 0;
@@ -96,8 +111,9 @@ double cageVolume(const ParticleSystem& p, const Box& box, const std::vector<boo
                 if (state[id(na, nb, nc)] == 0) queue.push_back({na, nb, nc});
             }
         }
+        lastVolume = static_cast<double>(free) * voxel * voxel * voxel;
         if (touchesFace) continue;
-        if (refined) return static_cast<double>(free) * voxel * voxel * voxel;
+        if (refined) return lastVolume;
         // Once: again on the cube that just holds the region, for the full resolution on it.
         double extent = 0.0;
         for (Index a = 0; a < m; ++a)
@@ -128,6 +144,15 @@ Mat3 landscapePressureTensor(const Landscape& landscape, double volume)
     Mat3 p = Mat3::Zero();
     for (const LandscapeContact& c : landscape.contacts) p += (-c.firstDerivative * c.distance) * c.normal * c.normal.transpose();
     return p / volume;
+}
+
+Mat3 elasticPressureTensor(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box, double skin)
+{
+    neighbor::NeighborList list(skin);
+    list.build(particles, box);
+    Landscape l;
+    evaluateLandscape(hertz, particles, box, list, 0.0, l);
+    return landscapePressureTensor(l, box.volume());
 }
 
 BasinHarmonics analyseBasin(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box, const BasinParams& params)

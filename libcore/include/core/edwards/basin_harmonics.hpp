@@ -61,6 +61,10 @@ struct BasinHarmonics {
 /// The contact pressure tensor of a landscape, P_ab = (1/V) Σ_contacts r n_a (−V') n_b [Pa].
 Mat3 landscapePressureTensor(const Landscape& landscape, double volume);
 
+/// The same for the frictionless Hertz E of `particles` in `box` (the stress of an inherent
+/// structure: sheared states keep a residual σ_xy at their minimum) [Pa].
+Mat3 elasticPressureTensor(const contact::Hertz& hertz, const ParticleSystem& particles, const Box& box, double skin);
+
 /// Analyses the configuration `particles` (positions; assumed a minimum of the frictionless Hertz
 /// E, e.g. from minimize::quenchToMinimum) in `box`: rattlers removed iteratively (fewer than 4
 /// contacts, d + 1 in 3D frictionless), the dense backbone Hessian's spectrum (one eigen-
