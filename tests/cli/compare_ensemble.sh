@@ -4,7 +4,9 @@
 # replica_exchange runs from the same packing (a hot start, its 4x shorter twin, a cold start) give a
 # report that names the measure, has trunks from blocks of the runs (4 blocks x 1 run), the cost
 # ratio 4 and a convergence verdict; bad inputs (the ensemble compared on E as sampled, too many
-# blocks, a Makse-Kurchan-mode file) give exit code 2, a message, and no output.
+# blocks, a Makse-Kurchan-mode file, a broken paper-method summary) give exit code 2, a message,
+# and no output. The report and the terminal lead with the flat measure (a number only when its
+# diagnostics pass), with X_IS beside it and the stress of both sides compared.
 #   compare_ensemble.sh <shear_md> <replica_exchange> <compare> <work-dir>
 set -u
 shear=$1
@@ -40,6 +42,26 @@ grep -q '"cost_ratio": 4,' report/summary.json || fail "the cost ratio is not 4:
 grep -qE '"verdict": "(consistent|inconsistent|undetermined)"' report/summary.json || fail "no ergodicity verdict"
 grep -qE '^convergence of E\(T\*\): (converged|not converged|not established)' compare.log || fail "no convergence verdict on the terminal"
 grep -q '"control": null' report/summary.json || fail "an ensemble has no E-as-sampled control, but the summary has one"
+# The flat measure leads: the report's first paragraph and the terminal's first line are about it,
+# with a number only if its diagnostics pass (a 3-rung, 64-sphere ensemble: its weights decide).
+head -3 report/report.md | grep -q 'flat measure over jammed states' || fail "the report does not lead with the flat measure"
+head -1 compare.log | grep -q '^flat measure (Edwards, the paper.s): ' || fail "the terminal does not lead with the flat measure: $(head -1 compare.log)"
+grep -q '"measures": {' report/summary.json || fail "no measures in the summary"
+grep -q '"flat_measure": {' report/summary.json || fail "no flat_measure in the summary"
+grep -qE '"flat": \{"determined": (true|false), "reason": ' report/summary.json || fail "the flat measure has no determined flag and reason"
+if grep -q '"flat": {"determined": false' report/summary.json; then
+    grep -q '"X_from_mean": null' report/summary.json || fail "a flat measure that is not determined still gives a number"
+    grep -q 'neither confirmed nor refuted' report/report.md || fail "an undetermined flat measure does not say what that means"
+fi
+grep -q '"thermal inherent-structure ensemble' report/summary.json || fail "the summary's measure does not name the inherent-structure ensemble"
+grep -q '| thermal inherent-structure ensemble (X_IS) |' report/report.md || fail "no X_IS row beside the flat measure"
+grep -q 'Like with like: the stress of the inherent structures' report/report.md || fail "no stress comparison"
+# Without basin data (replica_exchange measure.basins = 0) the flat measure is named as not computed.
+"$exchange" "${ladder[@]}" --run.steps 2000 --measure.quench-every 100 --ladder.start hot --ladder.hot-steps 200 \
+    --sampler.seed 1 --measure.basins 0 --out nobasins.h5 > nobasins.log || fail "run without basins failed"
+"$compare" --shear shear.h5 --energy inherent --anneal nobasins.h5 --ensemble-blocks 4 --out report_nobasins --blocks 4 \
+    --bootstrap 200 > nobasins_compare.log 2>&1 || fail "compare without basins failed: $(tail -2 nobasins_compare.log)"
+grep -q 'not computed.*measure.basins = 1' nobasins_compare.log || fail "without basins the terminal does not say why: $(head -1 nobasins_compare.log)"
 
 check() {  # check <name> <expected words in message> <args...>
     local name=$1 word=$2
@@ -56,5 +78,8 @@ check() {  # check <name> <expected words in message> <args...>
 check elastic        "--energy inherent"  --shear shear.h5 --anneal hot.h5 --out out --blocks 4
 check too-many       "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 40 --out out --blocks 4
 check one-block      "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 1 --out out --blocks 4
+echo '{"X_E": 1' > broken.json
+check bad-summary    "--paper-method-summary" --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 4 --out out --blocks 4 --paper-method-summary broken.json
+check flat-bootstrap "--flat-bootstrap"   --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 4 --out out --blocks 4 --flat-bootstrap 1
 echo "compare_ensemble: $passed bad inputs rejected, $failed failed"
 [ $failed -eq 0 ]
