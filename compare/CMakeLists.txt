@@ -9,6 +9,7 @@ add_library(compare_lib STATIC
   comparison.cpp
   convergence.cpp
   flat_measure_analysis.cpp
+  rates.cpp
   report.cpp
   report_format.cpp
   flat_measure_report.cpp

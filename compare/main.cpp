@@ -4,6 +4,7 @@
 #include "convergence.hpp"
 #include "flat_measure_analysis.hpp"
 #include "flat_measure_report.hpp"
+#include "rates.hpp"
 #include "inputs.hpp"
 #include "report.hpp"
 
@@ -35,6 +36,8 @@ constexpr const char* kUsage =
     "                     --paper-method-dir, default paper-method)\n"
     "  --paper-method-dir D  where that report lies, relative to --out (for the link)\n"
     "  --flat-bootstrap N bootstrap replicas of the flat measure over the ensemble's blocks (200)\n"
+    "  --rate-shear FILE  a shear_md run at another shear rate (several; with the --shear run, >= 3 give\n"
+    "                     the trend of T_eff and X/T_eff with the rate; inherent energies)\n"
     "  --out DIR          report directory: summary.json, report.md, index.html, figures (PNG, SVG);\n"
     "                     written to DIR.tmp and renamed, so a failed run leaves no DIR\n"
     "  --energy KIND      elastic (default): E as sampled (elastic_energy, each leaf's E_final), the\n"
@@ -83,6 +86,7 @@ int main(int argc, char** argv)
     namespace fs = std::filesystem;
     std::vector<std::string> shearPaths, annealPaths, shorterPaths, heatingPaths;
     std::string paperMethodSummary, paperMethodDir = "paper-method";
+    std::vector<std::string> rateShearPaths;
     core::Index flatBootstrap = 200;
     compare::ReportContext context;
     std::string out;
@@ -111,6 +115,7 @@ int main(int argc, char** argv)
             else if (key == "--target-seeds") context.targetSeeds = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--paper-method-summary") paperMethodSummary = value;
             else if (key == "--paper-method-dir") paperMethodDir = value;
+            else if (key == "--rate-shear") rateShearPaths.push_back(value);
             else if (key == "--flat-bootstrap") flatBootstrap = static_cast<core::Index>(parseNumber(key, value));
             else if (key == "--out") out = value;
             else if (key == "--energy") {
@@ -180,6 +185,14 @@ int main(int argc, char** argv)
                 context.flatNote = e.what();
             }
         }
+        std::optional<compare::RateStudy> rates;
+        if (!rateShearPaths.empty()) {
+            if (settings.energy != compare::EnergyKind::Inherent) throw core::InputError("--rate-shear needs --energy inherent");
+            std::vector<std::string> all = shearPaths;
+            all.insert(all.end(), rateShearPaths.begin(), rateShearPaths.end());
+            rates = compare::studyRates(all, c.anneal, settings);
+            context.rates = &*rates;
+        }
         if (!paperMethodSummary.empty())
             context.paperMethod = compare::readMeasureSummary(paperMethodSummary, "Makse–Kurchan protocol (the paper's method)", paperMethodDir);
         // The control: the same test on the other energy, when both sides carry it.
@@ -227,9 +240,14 @@ int main(int argc, char** argv)
             std::cout << "control on " << compare::nameOf(other.energy) << " energies: X_E = " << control->compactivity.value << " +- "
                       << control->compactivity.standardError << " J, X_E/T_eff = " << control->ratio.value << " +- "
                       << control->ratio.standardError << ", " << control->verdict.outcome << " (shear energy " << control->shearEnergyPosition << ")\n";
+        if (rates)
+            std::cout << "rates: d ln T_eff/d ln rate = " << rates->effectiveTemperature.slope << " +- " << rates->effectiveTemperature.slopeError
+                      << ", d ln(X_IS/T_eff)/d ln rate = " << rates->inherentRatio.slope << " +- " << rates->inherentRatio.slopeError
+                      << "; at the slowest rate X_IS/T_eff = " << rates->rows.front().inherentRatio.value << " +- "
+                      << rates->rows.front().inherentRatio.standardError << " (" << rates->rows.front().inherentVerdict << ")\n";
         if (shorter)
-            std::cout << "shorter anneal: X_E = " << shorter->compactivity.value << " +- " << shorter->compactivity.standardError
-                      << " J, X_E/T_eff = " << shorter->ratio.value << " +- " << shorter->ratio.standardError << "\n";
+            std::cout << (ensemble ? "shorter runs: X_IS = " : "shorter anneal: X_E = ") << shorter->compactivity.value << " +- " << shorter->compactivity.standardError
+                      << (ensemble ? " J, X_IS/T_eff = " : " J, X_E/T_eff = ") << shorter->ratio.value << " +- " << shorter->ratio.standardError << "\n";
         if (convergence)
             std::cout << "convergence of E(T*): " << compare::nameOf(convergence->verdict.outcome) << ": " << convergence->verdict.reason << "\n";
         std::cout << "report: " << (fs::path(out) / "index.html").string() << " (and report.md, summary.json)\n";

@@ -382,6 +382,7 @@ void writeSummary(const Comparison& c, const std::string& dir, const std::string
           << ", \"T_eff_err_at_measured_slope\": " << number(e.effectiveTemperatureErrorAtSlope) << ", \"measured_slope\": " << number(e.logSlope)
           << ", \"X_E_err_ladder_now\": " << number(e.ladderPart) << ", \"X_E_err_shear_now\": " << number(e.shearPart) << "},\n";
     if (fromEnsemble(c)) writeFlatMeasureJson(j, c, ctx.flat, ctx.flatNote, ctx.paperMethod);
+    if (ctx.rates) writeRatesJson(j, *ctx.rates);
     j << "  \"inputs\": [";
     bool first = true;
     for (const ShearInput& s : c.shear) {
@@ -469,6 +470,7 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         r << paragraph(m.str());
     }
     const std::vector<EndStateCount> classes = endStateCounts(c);
+    if (ctx.rates) r << ratesText(*ctx.rates, ctx.flat, html);
     if (ensemble && ctx.flat) r << flatMeasureSections(c, *ctx.flat, html);
     if (ensemble) {
         r << paragraph("Measure tested: the " + bold("inherent-structure ensemble") +

@@ -5,6 +5,7 @@
 #include "comparison.hpp"
 #include "convergence.hpp"
 #include "flat_measure_report.hpp"
+#include "rates.hpp"
 
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@ struct ReportContext {
     const FlatMeasureAnalysis* flat = nullptr; ///< the flat measure from the ensemble's minima (null: not computed)
     std::string flatNote;                ///< why it was not computed
     std::optional<OtherMeasure> paperMethod; ///< the Makse–Kurchan protocol's answer, beside the others
+    const RateStudy* rates = nullptr;   ///< the test at other shear rates (null: one rate)
 };
 
 /// Writes into the existing directory `dir`: summary.json, report.md, index.html, the figure data

@@ -21,16 +21,18 @@ ergodicity:
     max_lag: 0               # longest lag of the MSD and AD fits [s] (0: a sixteenth of the run, 6.3e-5 s here)
     inherent_every: 20       # observations between quenches to the inherent structure (200 quenches)
   ensemble:
-    # replica_exchange, canonical mode: 9 rungs T = 60 ... 120 (units of E/N of the prepared
-    # packing, ratio 1.09: neighbour acceptance 0.2-0.4), which bracket the shear's <E_inherent>
-    # (the crossing lies near T = 100); quenched every quench_every steps; the production cut
-    # into `blocks` blocks, the independent trunks of the errors and of the convergence tests
-    temperatures: [60, 65.43, 71.35, 77.81, 84.85, 92.53, 100.9, 110, 120]
-    steps: 30000
+    # replica_exchange, canonical mode: 33 rungs T = 3 ... 120 (units of E/N of the prepared
+    # packing, geometric, ratio 1.122: neighbour acceptance 0.12-0.3), from below T_eff (3.6 here)
+    # to above the crossing with the shear's <E_inherent> (near T = 75), so that the figure shows
+    # the whole curve; quenched every quench_every steps, each quenched minimum analysed for the
+    # flat measure (its Hessian, replica_exchange measure.basins); the production cut into
+    # `blocks` blocks, the independent trunks of the errors and of the convergence tests
+    temperatures: [3, 3.367, 3.778, 4.239, 4.757, 5.339, 5.991, 6.723, 7.545, 8.466, 9.501, 10.66, 11.96, 13.43, 15.07, 16.91, 18.97, 21.29, 23.89, 26.81, 30.09, 33.77, 37.89, 42.52, 47.72, 53.55, 60.09, 67.43, 75.67, 84.92, 95.29, 106.9, 120]
+    steps: 24000
     swap_every: 50
     sample_every: 50
-    quench_every: 1500
-    shorter_steps: 7500      # the cheaper protocol of the convergence test: 4x fewer steps,
+    quench_every: 1200       # 20 quenches per rung
+    shorter_steps: 6000      # the cheaper protocol of the convergence test: 4x fewer steps,
     shorter_quench_every: 300  # quenched as often per run
     hot_steps: 5000          # steps of every replica at the top rung before a hot start
     hot_seeds: [1]           # runs from a hot start (the estimate; each with its 4x shorter twin)

@@ -1,5 +1,5 @@
 # The paper-length ergodicity study (scripts/run-study --paper; hours on 2 cores): the default
-# study's system (data/studies/ergodicity.yaml) sheared to a strain of 10, 17 rungs x 1e5 steps of
+# study's system (data/studies/ergodicity.yaml) sheared to a strain of 10, 39 rungs x 1e5 steps of
 # replica exchange from 3 hot and 2 cold starts, and the Makse-Kurchan ladders 2.5x longer with 10
 # seeds and their heating twin.
 # Run: snakemake --profile workflow/profiles/local --configfile data/studies/ergodicity_paper.yaml -j 2
@@ -17,7 +17,8 @@ ergodicity:
     max_lag: 6.3e-5          # [s]: the default study's sixteenth of its run
     inherent_every: 100      # 400 quenches
   ensemble:
-    temperatures: [60, 65.43, 71.35, 77.81, 84.85, 92.53, 100.9, 110, 120, 130.9, 142.7, 155.6, 169.7, 185.1, 201.8, 220.1, 240]
+    # 39 rungs T = 3 ... 240 (geometric, ratio 1.122): from below T_eff to the plateau of E_IS(T*)
+    temperatures: [3, 3.367, 3.778, 4.24, 4.758, 5.34, 5.993, 6.725, 7.547, 8.469, 9.505, 10.67, 11.97, 13.43, 15.08, 16.92, 18.99, 21.31, 23.91, 26.83, 30.11, 33.79, 37.92, 42.56, 47.76, 53.6, 60.15, 67.5, 75.75, 85.01, 95.4, 107.1, 120.1, 134.8, 151.3, 169.8, 190.6, 213.9, 240]
     steps: 100000
     swap_every: 50
     sample_every: 50

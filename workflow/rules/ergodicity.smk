@@ -148,8 +148,14 @@ rule ergodicity_compare:
                     f"--target-strain {E_COMPARE['target_strain']} --target-seeds {E_COMPARE['target_seeds']}"),
             blocks=E_ENSEMBLE["blocks"]
     run:
-        shell("{params.exe} --shear {input.shear} --energy inherent {params.runs} --ensemble-blocks {params.blocks} "
-              "--out {output} {params.common} > {log.ensemble} 2>&1")
+        # The paper's method first, so that the main report can show its answer beside the flat
+        # measure's and X_IS (compare --paper-method-summary); its report then moves inside.
+        beside = ""
         if E_LADDERS:
-            shell("{params.exe} --shear {input.shear} {params.ladders} --out {output}/paper-method {params.common} "
-                  "> {log.paper} 2>&1")
+            shell("rm -rf {output}.paper-method && {params.exe} --shear {input.shear} {params.ladders} "
+                  "--out {output}.paper-method {params.common} > {log.paper} 2>&1")
+            beside = f"--paper-method-summary {output}.paper-method/summary.json --paper-method-dir paper-method"
+        shell("{params.exe} --shear {input.shear} --energy inherent {params.runs} --ensemble-blocks {params.blocks} "
+              "--out {output} {params.common} {beside} > {log.ensemble} 2>&1")
+        if E_LADDERS:
+            shell("mv {output}.paper-method {output}/paper-method")

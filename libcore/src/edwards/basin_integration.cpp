@@ -115,13 +115,17 @@ public:
 
     Index quenches() const { return quenches_; }
 
-    /// params.equilibration trajectories (the step adapts there), then `samples` measured ones at T.
+    /// Equilibration trajectories (the step adapts there: params.equilibration, or a quarter of
+    /// `samples` when more), then `samples` measured ones at T. The chain arrives from the lower T
+    /// before: too short an equilibration leaves ⟨E⟩ low, most where the basin is narrow and the
+    /// chain slow (the high-energy minima).
     Point sample(double t, Index samples)
     {
         std::vector<double> energies, virialForm;
         Index accepted = 0, escaped = 0, movedCount = 0;
-        for (Index trial = 0; trial < params_.equilibration + samples; ++trial) {
-            const bool measuring = trial >= params_.equilibration;
+        const Index equilibration = std::max(params_.equilibration, samples / 4);
+        for (Index trial = 0; trial < equilibration + samples; ++trial) {
+            const bool measuring = trial >= equilibration;
             const auto [metropolis, moved] = trajectory(t);
             if (!measuring) {
                 // Robbins–Monro on the step, only before measuring: the share of trajectories that
