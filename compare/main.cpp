@@ -138,6 +138,8 @@ int main(int argc, char** argv)
             throw core::InputError("--confidence must be in (0, 1)");
         if (settings.replicas < 2) throw core::InputError("--bootstrap must be >= 2");
         if (flatBootstrap < 2) throw core::InputError("--flat-bootstrap must be >= 2");
+        if (!rateShearPaths.empty() && settings.energy != compare::EnergyKind::Inherent)
+            throw core::InputError("--rate-shear needs --energy inherent (the rates are compared on inherent structures)");
         if (!(context.targetStrain >= 0.0) || !std::isfinite(context.targetStrain)) throw core::InputError("--target-strain must be >= 0");
         if (context.targetSeeds < 0) throw core::InputError("--target-seeds must be >= 0");
         const fs::path parent = fs::absolute(fs::path(out)).parent_path();
@@ -187,7 +189,6 @@ int main(int argc, char** argv)
         }
         std::optional<compare::RateStudy> rates;
         if (!rateShearPaths.empty()) {
-            if (settings.energy != compare::EnergyKind::Inherent) throw core::InputError("--rate-shear needs --energy inherent");
             std::vector<std::string> all = shearPaths;
             all.insert(all.end(), rateShearPaths.begin(), rateShearPaths.end());
             rates = compare::studyRates(all, c.anneal, settings);

@@ -56,6 +56,16 @@ fi
 grep -q '"thermal inherent-structure ensemble' report/summary.json || fail "the summary's measure does not name the inherent-structure ensemble"
 grep -q '| thermal inherent-structure ensemble (X_IS) |' report/report.md || fail "no X_IS row beside the flat measure"
 grep -q 'Like with like: the stress of the inherent structures' report/report.md || fail "no stress comparison"
+# Three shear rates against one ensemble: a row per rate, the trends, the verdict at the slowest.
+for rate in 3e-3 3e-4; do
+    "$shear" "${system[@]}" --run.stages shear --packing.from prep.h5 --shear.strain 0.004 --output.samples 40 --shear.inertial-number $rate \
+        --measure.probe-force 1e-3 --measure.inherent-every 2 --out shear_$rate.h5 > shear_$rate.log || fail "shear at I = $rate failed"
+done
+"$compare" --shear shear.h5 --rate-shear shear_3e-3.h5 --rate-shear shear_3e-4.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 4 \
+    --out report_rates --blocks 4 --bootstrap 200 > rates.log 2>&1 || fail "compare with three rates failed: $(tail -2 rates.log)"
+grep -q '^rates: d ln T_eff/d ln rate = ' rates.log || fail "no rate trend on the terminal"
+grep -q '## Shear rate: toward gentle shear' report_rates/report.md || fail "no rate section in the report"
+[ "$(grep -o '"shear_rate": [0-9.e+-]*, "inertial_number"' report_rates/summary.json | wc -l)" -eq 3 ] || fail "not 3 rate rows in the summary"
 # Without basin data (replica_exchange measure.basins = 0) the flat measure is named as not computed.
 "$exchange" "${ladder[@]}" --run.steps 2000 --measure.quench-every 100 --ladder.start hot --ladder.hot-steps 200 \
     --sampler.seed 1 --measure.basins 0 --out nobasins.h5 > nobasins.log || fail "run without basins failed"
@@ -80,6 +90,7 @@ check too-many       "--ensemble-blocks"  --shear shear.h5 --energy inherent --a
 check one-block      "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 1 --out out --blocks 4
 echo '{"X_E": 1' > broken.json
 check bad-summary    "--paper-method-summary" --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 4 --out out --blocks 4 --paper-method-summary broken.json
+check rate-elastic   "--rate-shear"       --shear shear.h5 --rate-shear shear.h5 --anneal hot.h5 --out out --blocks 4
 check flat-bootstrap "--flat-bootstrap"   --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 4 --out out --blocks 4 --flat-bootstrap 1
 echo "compare_ensemble: $passed bad inputs rejected, $failed failed"
 [ $failed -eq 0 ]
