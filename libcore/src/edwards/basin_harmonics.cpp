@@ -170,6 +170,7 @@ BasinHarmonics analyseBasin(const contact::Hertz& hertz, const ParticleSystem& p
     out.pressureTensor = landscapePressureTensor(l, box.volume());
     const Index n = particles.size();
     const std::vector<bool> backbone = findBackbone(l, n);
+    out.inBackbone = backbone;
     std::vector<Index> slot(static_cast<std::size_t>(n), -1);
     for (Index p = 0; p < n; ++p)
         if (backbone[static_cast<std::size_t>(p)]) slot[static_cast<std::size_t>(p)] = out.backbone++;

@@ -45,18 +45,27 @@ private:
     Landscape landscape_;
 };
 
-/// Whether the quench of `p` returns to the minimum `reference` up to a translation.
-bool inBasin(const contact::Hertz& hertz, ParticleSystem p, const Box& box, const Eigen::Matrix3Xd& reference, double tolerance,
-             const BasinSamplingParams& params)
+/// Whether the quench of `p` returns to the minimum `reference` up to a translation: every
+/// backbone sphere within `tolerance` (a rattler stops wherever in its cage the quench leaves it,
+/// and any place in the cage is the same packing).
+bool inBasin(const contact::Hertz& hertz, ParticleSystem p, const Box& box, const Eigen::Matrix3Xd& reference, const std::vector<bool>& backbone,
+             double tolerance, const BasinSamplingParams& params)
 {
     p.velocity.setZero();
     const auto is = minimize::quenchToMinimum(hertz, p, box, params.skin, params.quenchTolerance, params.quenchMaxSteps, params.allImages);
     if (!is.converged) return false;
-    Eigen::Matrix3Xd d(3, p.size());
-    for (Index i = 0; i < p.size(); ++i) d.col(i) = box.separation(p.position.col(i), reference.col(i)).dr;
-    const Vec3 shift = d.rowwise().mean();
+    Eigen::Matrix3Xd d = Eigen::Matrix3Xd::Zero(3, p.size());
+    Vec3 shift = Vec3::Zero();
+    double count = 0.0;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (!backbone[static_cast<std::size_t>(i)]) continue;
+        d.col(i) = box.separation(p.position.col(i), reference.col(i)).dr;
+        shift += d.col(i);
+        count += 1.0;
+    }
+    shift /= count;
     for (Index i = 0; i < p.size(); ++i)
-        if ((d.col(i) - shift).norm() > tolerance) return false;
+        if (backbone[static_cast<std::size_t>(i)] && (d.col(i) - shift).norm() > tolerance) return false;
     return true;
 }
 
@@ -197,7 +206,7 @@ private:
         const bool metropolis = std::isfinite(logA) && (logA >= 0.0 || rng_.uniform() < std::exp(logA));
         if (!metropolis) return {false, false};
         ++quenches_;
-        if (!inBasin(hertz_, q, box_, reference_, tolerance_, params_)) return {true, false};
+        if (!inBasin(hertz_, q, box_, reference_, basin_.inBackbone, tolerance_, params_)) return {true, false};
         p_.position = q.position;
         p_.image = q.image;
         return {true, true};

@@ -44,6 +44,7 @@ struct BasinHarmonics {
     BasinKind kind = BasinKind::Empty;
     Index backbone = 0;             ///< spheres with ≥ 4 contacts among the backbone (iterated)
     Index rattlers = 0;             ///< the others (free in a cage at the minimum)
+    std::vector<bool> inBackbone;   ///< per sphere: true for the backbone, false for a rattler
     Index modes = 0;                ///< d_ν = 3·backbone − 3, the backbone's vibrational modes
     Index negativeModes = 0;
     Index extraZeroModes = 0;       ///< zero modes of the backbone beyond the 3 translations
