@@ -16,6 +16,11 @@ ergodicity:
     probe_force: 0.01        # [N]
     max_lag: 6.3e-5          # [s]: the default study's sixteenth of its run
     inherent_every: 100      # 400 quenches
+  # The same shear at gentler rates toward rate -> 0 (compare --rate-shear): the lag window at the
+  # same strain (max_lag x 1e-3/I), 400 quenches each; the strain of the slowest halved for its cost
+  rates:
+    - {inertial_number: 3.0e-4, strain: 10, samples: 40000}
+    - {inertial_number: 1.0e-4, strain: 5, samples: 20000}
   ensemble:
     # 39 rungs T = 3 ... 240 (geometric, ratio 1.122): from below T_eff to the plateau of E_IS(T*)
     temperatures: [3, 3.367, 3.778, 4.24, 4.758, 5.34, 5.993, 6.725, 7.547, 8.469, 9.505, 10.67, 11.97, 13.43, 15.08, 16.92, 18.99, 21.31, 23.91, 26.83, 30.11, 33.79, 37.92, 42.56, 47.76, 53.6, 60.15, 67.5, 75.75, 85.01, 95.4, 107.1, 120.1, 134.8, 151.3, 169.8, 190.6, 213.9, 240]

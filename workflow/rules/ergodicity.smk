@@ -44,11 +44,31 @@ def seeds(key):
 
 # Every ensemble run: (start, seed). A hot run and its 4x shorter twin share the seed of the
 # config; the twin's sampler seed is that + 100 (independent noise, the same protocol).
+# The same shear at other rates (the paper's claim is for gentle shear, rate -> 0): each entry an
+# inertial number with its strain and samples; the lag window keeps its strain (max_lag scales as
+# 1/I), the quenches their number.
+E_RATES = E.get("rates") or []
+for entry in E_RATES:
+    if not all(k in entry for k in ("inertial_number", "strain", "samples")):
+        raise ValueError("study config: every ergodicity.rates entry needs inertial_number, strain and samples")
+E_RATE_FILES = [f"{ER}/shear_I{entry['inertial_number']}.h5" for entry in E_RATES]
+
+
+def scene_inertial_number():
+    scene = configparser.ConfigParser(inline_comment_prefixes="#")
+    scene.read(E_SCENE)
+    return scene.getfloat("shear", "inertial-number")
+
+
+def rate_entry(inertial):
+    return next(e for e in E_RATES if str(e["inertial_number"]) == inertial)
+
+
 E_RUNS = ([("hot", s) for s in seeds("hot_seeds")] + [("shorter", s) for s in seeds("hot_seeds")]
           + [("cold", s) for s in seeds("cold_seeds")])
 E_ENSEMBLES = [f"{ER}/ensemble_{start}_s{seed}.h5" for (start, seed) in E_RUNS]
 E_ANNEALS = [f"{ER}/{name}.h5" for name in E_LADDERS]
-TARGETS += [f"{ER}/prep.h5", f"{ER}/shear.h5", *E_ENSEMBLES, *E_ANNEALS, f"{ER}/report"]
+TARGETS += [f"{ER}/prep.h5", f"{ER}/shear.h5", *E_RATE_FILES, *E_ENSEMBLES, *E_ANNEALS, f"{ER}/report"]
 
 localrules: ergodicity_packing, ergodicity_runs, ergodicity_compare
 
@@ -65,11 +85,11 @@ def ensemble_minutes(start):
     return max(1, ceil(COST["safety"] * seconds / 60.0))
 
 
-def shear_minutes():
-    """The shear's steps, strain x steps per strain at the scene's inertial number, at the measured cost."""
-    scene = configparser.ConfigParser(inline_comment_prefixes="#")
-    scene.read(E_SCENE)
-    steps = float(E_SHEAR["strain"]) * COST["steps_per_strain_at_I1"]["emulsion"] / scene.getfloat("shear", "inertial-number")
+def shear_minutes(strain=None, inertial=None):
+    """The shear's steps, strain x steps per strain at the inertial number, at the measured cost."""
+    strain = float(E_SHEAR["strain"]) if strain is None else float(strain)
+    inertial = scene_inertial_number() if inertial is None else float(inertial)
+    steps = strain * COST["steps_per_strain_at_I1"]["emulsion"] / inertial
     seconds = steps * E_N * COST["ns_per_particle_step"]["frictionless"] * 1e-9 + COST["startup_s"]
     return max(1, ceil(COST["safety"] * seconds / 60.0))
 
@@ -94,6 +114,23 @@ rule ergodicity_shear:
     shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} --run.stages shear --packing.from {input.prep} "
            "--shear.strain {params.strain} --output.samples {params.samples} --measure.msd 1 "
            "--measure.probe-force {params.probe} --measure.max-lag {params.max_lag} "
+           "--measure.inherent-every {params.inherent} > {log} 2>&1"
+
+rule ergodicity_shear_rate:
+    # the same shear at another inertial number: the lag window at the same strain, the same quenches
+    input: prep=rules.ergodicity_prepare.output
+    output: f"{ER}/shear_I{{inertial}}.h5"
+    log: f"{ER}/logs/shear_I{{inertial}}.log"
+    params: exe=SHEAR_MD, scene=E_SCENE, probe=E_SHEAR["probe_force"], inherent=E_SHEAR["inherent_every"],
+            strain=lambda w: rate_entry(w.inertial)["strain"], samples=lambda w: rate_entry(w.inertial)["samples"],
+            max_lag=lambda w: float(E_SHEAR["max_lag"]) * scene_inertial_number() / float(w.inertial)
+    priority: 5
+    threads: 1
+    resources: runtime=lambda w: shear_minutes(rate_entry(w.inertial)["strain"], w.inertial), mem_mb=memory(E_N)
+    group: lambda w: short(shear_minutes(rate_entry(w.inertial)["strain"], w.inertial))
+    shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} --run.stages shear --packing.from {input.prep} "
+           "--shear.inertial-number {wildcards.inertial} --shear.strain {params.strain} --output.samples {params.samples} "
+           "--measure.msd 1 --measure.probe-force {params.probe} --measure.max-lag {params.max_lag} "
            "--measure.inherent-every {params.inherent} > {log} 2>&1"
 
 rule ensemble:
@@ -132,12 +169,12 @@ rule ergodicity_packing:
     input: rules.ergodicity_prepare.output
 
 rule ergodicity_runs:
-    input: f"{ER}/shear.h5", E_ENSEMBLES, E_ANNEALS
+    input: f"{ER}/shear.h5", E_RATE_FILES, E_ENSEMBLES, E_ANNEALS
 
 rule ergodicity_compare:
     # the test: the sheared packings' inherent structures against the inherent-structure ensemble;
     # then the paper's method beside it (E as sampled; its inherent control inside)
-    input: shear=f"{ER}/shear.h5", ensembles=E_ENSEMBLES, anneals=E_ANNEALS
+    input: shear=f"{ER}/shear.h5", rates=E_RATE_FILES, ensembles=E_ENSEMBLES, anneals=E_ANNEALS
     output: directory(f"{ER}/report")
     log: ensemble=f"{ER}/logs/compare.log", paper=f"{ER}/logs/compare_paper_method.log"
     params: exe=COMPARE,
@@ -146,7 +183,8 @@ rule ergodicity_compare:
             ladders=" ".join(f"--{name.replace('_', '-')} {ER}/{name}.h5" for name in E_LADDERS),
             common=(f"--discard {E_COMPARE['discard']} --bootstrap {E_COMPARE['bootstrap']} "
                     f"--target-strain {E_COMPARE['target_strain']} --target-seeds {E_COMPARE['target_seeds']}"),
-            blocks=E_ENSEMBLE["blocks"]
+            blocks=E_ENSEMBLE["blocks"],
+            rates=" ".join(f"--rate-shear {f}" for f in E_RATE_FILES)
     run:
         # The paper's method first, so that the main report can show its answer beside the flat
         # measure's and X_IS (compare --paper-method-summary); its report then moves inside.
@@ -156,6 +194,6 @@ rule ergodicity_compare:
                   "--out {output}.paper-method {params.common} > {log.paper} 2>&1")
             beside = f"--paper-method-summary {output}.paper-method/summary.json --paper-method-dir paper-method"
         shell("{params.exe} --shear {input.shear} --energy inherent {params.runs} --ensemble-blocks {params.blocks} "
-              "--out {output} {params.common} {beside} > {log.ensemble} 2>&1")
+              "--out {output} {params.common} {beside} {params.rates} > {log.ensemble} 2>&1")
         if E_LADDERS:
             shell("mv {output}.paper-method {output}/paper-method")
