@@ -3,7 +3,8 @@
 # The ergodicity study through its orchestrator: scripts/run-study on the seconds-long
 # data/studies/ergodicity_ci.yaml (Snakemake, workflow/rules/ergodicity.smk) prints every stage
 # with its time, the verdicts and the report's path, and writes the report on the ensemble and
-# the paper's method beside it; its terminal verdict is the report's; a second run does nothing;
+# the paper's method beside it; both lead with the flat measure and give the same X_IS verdict; a
+# second run does nothing;
 # a study killed with -9 in the middle resumes when run again, redoes none of the finished runs and
 # ends with the same numbers as the uninterrupted study; --skip-paper-method leaves the ladder out;
 # bad use gives exit code 2.
@@ -32,13 +33,17 @@ for f in index.html report.md summary.json energy_distribution.png paper-method/
     check "the report holds $f" [ -s "$report/$f" ]
 done
 check "the report is on the inherent-structure ensemble" "grep -q 'inherent-structure ensemble' '$report/report.md'"
-# The verdict on the terminal is the report's first verdict, caveat included.
+# The terminal and the report lead with the flat measure (the paper's), then the verdict on X_IS,
+# the same on both, caveat included.
+check "the terminal leads with the flat measure" "grep -A1 '^run-study: compared' '$work/run.out' | grep -q '^flat measure (Edwards, the paper.s): '"
+check "report.md leads with the flat measure" "head -n 3 '$report/report.md' | grep -q 'flat measure over jammed states'"
 verdict=$(grep -m1 '^verdict:' "$work/run.out" | awk '{ print $2 }')
-first=$(grep -m1 '^Verdict:' "$report/report.md")
-check "the terminal verdict ($verdict) is the verdict report.md opens with" \
-    '[ -n "$verdict" ] && [ "$(head -n 5 "$report/report.md" | grep -c "^Verdict: \*\*$verdict\*\*")" -eq 1 ]'
+first=$(grep -m1 '(X_IS): verdict' "$report/report.md")
+check "the terminal's X_IS verdict ($verdict) is the report's" \
+    '[ -n "$verdict" ] && [ "$(head -n 12 "$report/report.md" | grep -c "(X_IS): verdict \*\*$verdict\*\*")" -eq 1 ]'
 check "both carry the same convergence caveat" \
     '[ "$(grep -m1 "^verdict:" "$work/run.out" | grep -c "NOT converged")" = "$(echo "$first" | grep -c "is not converged")" ]'
+check "the Makse-Kurchan protocol stands beside the flat measure in the report" "grep -q '^| Makse–Kurchan protocol' '$report/report.md'"
 check "the paper's method has its verdict on the terminal" "grep -A3 \"the paper's Makse-Kurchan method\" '$work/run.out' | grep -q '^verdict:'"
 
 # A second run does nothing: no run is redone.

@@ -6,6 +6,7 @@
 #include "core/observe/mbar.hpp"
 #include "core/random/random_stream.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <gsl/gsl_cdf.h>
 
 #include <algorithm>
@@ -280,20 +281,51 @@ FlatMeasureEstimate estimateFlatMeasure(const std::vector<FlatSample>& samples, 
         out.curveEnergy.push_back({flatMeanEnergy(samples, full.mbar.logDenominator, out.curveCompactivity[c]), standardDeviation(curve[c])});
     for (std::size_t b = 0; b < centres.size(); ++b) out.logDensity.push_back({density.logDensity[b] - density.logDensity[0], standardDeviation(logD[b])});
 
-    // The single rungs against the pooled answer: χ² of the differences over the rungs whose own
-    // weights pass, each difference's error from the same replicas (so the correlation with the
-    // pooled estimate is in it).
-    double chi2 = 0.0;
+    // The single rungs against the pooled answer: the differences d_k = ⟨E⟩_k − ⟨E⟩_pooled at X over
+    // the rungs whose own weights pass, χ² = dᵀ Σ⁺ d with Σ their covariance over the same replicas
+    // (they are correlated: every d_k contains the pooled estimate, and the basin model's draw is
+    // common to all), its degrees of freedom the rank of Σ.
+    std::vector<Index> used;
+    Eigen::VectorXd d;
     for (Index k = 0; k < rungs; ++k) {
         const double own = std::isfinite(x) ? singleRungEnergy(full, k, x, settings.thresholds) : kNaN;
-        const double sd = standardDeviation(rungDiff[static_cast<std::size_t>(k)]);
-        out.singleRungEnergy.push_back({own, sd});
-        if (!std::isfinite(own) || !(sd > 0.0) || failedShare(rungDiff[static_cast<std::size_t>(k)]) > 0.1) continue;
-        const double z = (own - settings.targetEnergy) / sd; // at X the pooled ⟨E⟩ is the target
-        chi2 += z * z;
-        ++out.consistencyRungs;
+        const auto& diffs = rungDiff[static_cast<std::size_t>(k)];
+        out.singleRungEnergy.push_back({own, standardDeviation(diffs)});
+        if (!std::isfinite(own) || !(standardDeviation(diffs) > 0.0) || failedShare(diffs) > 0.1) continue;
+        used.push_back(k);
+        d.conservativeResize(d.size() + 1);
+        d(d.size() - 1) = own - settings.targetEnergy; // at X the pooled ⟨E⟩ is the target
     }
-    out.consistencyPValue = out.consistencyRungs >= 2 ? gsl_cdf_chisq_Q(chi2, static_cast<double>(out.consistencyRungs - 1)) : kNaN;
+    out.consistencyRungs = static_cast<Index>(used.size());
+    out.consistencyPValue = kNaN;
+    if (used.size() >= 2) {
+        std::vector<Eigen::VectorXd> rows;
+        for (std::size_t r = 0; r < rungDiff[static_cast<std::size_t>(used[0])].size(); ++r) {
+            Eigen::VectorXd v(static_cast<Index>(used.size()));
+            for (std::size_t u = 0; u < used.size(); ++u) v(static_cast<Index>(u)) = rungDiff[static_cast<std::size_t>(used[u])][r];
+            if (v.allFinite()) rows.push_back(v);
+        }
+        if (rows.size() > used.size() + 1) {
+            Eigen::VectorXd mean = Eigen::VectorXd::Zero(d.size());
+            for (const auto& v : rows) mean += v;
+            mean /= static_cast<double>(rows.size());
+            Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(d.size(), d.size());
+            for (const auto& v : rows) cov += (v - mean) * (v - mean).transpose();
+            cov /= static_cast<double>(rows.size() - 1);
+            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
+            const double top = eig.eigenvalues().maxCoeff();
+            double chi2 = 0.0;
+            Index rank = 0;
+            for (Index i = 0; i < d.size(); ++i) {
+                const double lambda = eig.eigenvalues()(i);
+                if (!(lambda > 1e-10 * top)) continue;
+                const double projected = eig.eigenvectors().col(i).dot(d);
+                chi2 += projected * projected / lambda;
+                ++rank;
+            }
+            out.consistencyPValue = rank >= 1 ? gsl_cdf_chisq_Q(chi2, static_cast<double>(rank)) : kNaN;
+        }
+    }
 
     // The verdict on the estimate itself.
     std::ostringstream why;
