@@ -269,6 +269,12 @@ private:
         writer_->flush();
     }
 
+    /// The simulated time at which the shear stage began: now, or as the checkpoint recorded it.
+    static double shearStartTimeFor(const core::Simulation<Law>& sim, const std::map<std::string, double>* counters)
+    {
+        return counters ? counters->at("shear_start_time") : sim.time();
+    }
+
     /// The shear stage, from the prepared state or from a checkpoint (`counters` not null).
     void shear(core::Simulation<Law>& sim, const std::map<std::string, double>* counters)
     {
@@ -306,6 +312,13 @@ private:
             steps = static_cast<Index>(std::ceil(duration / sim.timeStep()));
             every = std::max<Index>(1, steps / config_.samples);
         }
+        // The start-up is sheared before anything is measured: the first measured step follows the
+        // last observation at strain < measure.discard-strain (a function of the run's numbers, so a
+        // resumed run finds the same step).
+        Index start = 0;
+        if (config_.discardStrain > 0.0 && rate > 0.0)
+            start = std::min(steps - every, static_cast<Index>(std::ceil(config_.discardStrain / (rate * sim.timeStep()) / static_cast<double>(every))) * every);
+        const double measureStartTime = shearStartTimeFor(sim, counters) + static_cast<double>(start) * sim.timeStep();
         // What the scene asks to measure along z (nothing: no charges, no correlators, no replicas),
         // with the forces a linear-response scan chooses.
         ShearMdConfig measured = config_;
@@ -318,7 +331,7 @@ private:
         } else {
             chooseForces(sim, steps, every, measured);
         }
-        FdrMeasurements<Law> fdr(measured, law_, sim, steps, every);
+        FdrMeasurements<Law> fdr(measured, law_, sim, steps - start, every);
         if (counters) {
             const io::H5File checkpoint = io::H5File::openReadOnly(checkpointPath());
             fdr.load(checkpoint, "/measurements", config_.threads);
@@ -331,9 +344,16 @@ private:
                                                   ShearObservables::kDescriptions[k]));
         io::Series& stress = writer_->observable("stress_tensor_contact", {3, 3}, "Pa", "contact pressure tensor P_ab");
         std::vector<observe::BlockAverage> blocks(ShearObservables::kCount, observe::BlockAverage(blockSamples));
-        // On resume, the accumulators are rebuilt from the samples already in the file.
+        // On resume, the accumulators are rebuilt from the measured samples already in the file.
+        const auto measuredValues = [&](io::Series& recorded) {
+            std::vector<double> out;
+            const std::vector<double> t = recorded.times(), v = recorded.values();
+            for (std::size_t i = 0; i < v.size(); ++i)
+                if (t[i] > measureStartTime + 0.5 * sim.timeStep()) out.push_back(v[i]);
+            return out;
+        };
         for (int k = 0; k < ShearObservables::kCount; ++k)
-            for (const double v : series[static_cast<std::size_t>(k)]->values()) blocks[static_cast<std::size_t>(k)].add(v);
+            for (const double v : measuredValues(*series[static_cast<std::size_t>(k)])) blocks[static_cast<std::size_t>(k)].add(v);
         io::Series* inherent = nullptr;
         if (config_.inherentEvery > 0) {
             inherent = &writer_->observable("inherent_energy", {}, "J",
@@ -342,13 +362,13 @@ private:
             inherentShearStress_ = &writer_->observable("inherent_shear_stress", {}, "Pa",
                                                         "residual contact shear stress sigma_xy = -P_xy of the inherent structure (at fixed strain)");
             inherentBlocks_.emplace(std::max<Index>(1, blockSamples / config_.inherentEvery));
-            for (const double v : inherent->values()) inherentBlocks_->add(v);
+            for (const double v : measuredValues(*inherent)) inherentBlocks_->add(v);
         }
         const double snapshotEvery = config_.snapshotStrain > 0.0 ? config_.snapshotStrain : config_.strain;
         double nextSnapshot = sim.box().strain() + snapshotEvery;
         if (counters) nextSnapshot = counters->at("next_snapshot_strain");
 
-        shearStartTime_ = counters ? counters->at("shear_start_time") : sim.time();
+        shearStartTime_ = shearStartTimeFor(sim, counters);
         wallBefore_ = counters ? counters->at("shear_wall") : 0.0;
         const auto shearStart = std::chrono::steady_clock::now();
         // The interval runs on from the preparation's last checkpoint (or the start of the run).
@@ -357,15 +377,18 @@ private:
         const int minContacts = prepare::minContactsOf<Law>();
         for (Index s = first; s <= steps; ++s) {
             const bool observe = s % every == 0;
+            const bool measuring = s > start;
             const auto& summary = sim.step(observe);
-            fdr.step();
+            if (measuring) fdr.step();
             if (sim.box().strain() >= nextSnapshot - 1e-12 * snapshotEvery || s == steps) {
                 writer_->writeSnapshot(sim.stepCount(), sim.time(), sim.particles(), sim.box(), rate);
                 nextSnapshot += snapshotEvery;
             }
             if (!observe) continue;
-            fdr.sample(sim);
-            recordPrefix(s, steps, every, sim, fdr, shearStart);
+            if (measuring) {
+                fdr.sample(sim);
+                recordPrefix(s - start, steps - start, every, sim, fdr, shearStart, measureStartTime);
+            }
             const auto p = observe::pressureTensor(sim.particles(), sim.box(), summary.virial);
             const double values[ShearObservables::kCount] = {
                 p.contactPressure(),
@@ -378,11 +401,11 @@ private:
                 observe::kineticEnergy(sim.particles())};
             for (int k = 0; k < ShearObservables::kCount; ++k) {
                 series[static_cast<std::size_t>(k)]->append(sim.stepCount(), sim.time(), &values[k]);
-                blocks[static_cast<std::size_t>(k)].add(values[k]);
+                if (measuring) blocks[static_cast<std::size_t>(k)].add(values[k]);
             }
             const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> tensor = p.contact;
             stress.append(sim.stepCount(), sim.time(), tensor.data());
-            if (inherent && (s / every) % config_.inherentEvery == 0) recordInherentStructure(sim, *inherent);
+            if (inherent && (s / every) % config_.inherentEvery == 0) recordInherentStructure(sim, *inherent, measuring);
             if ((s / every) % blockSamples == 0) writer_->flush();
 
             const auto now = std::chrono::steady_clock::now();
@@ -504,13 +527,14 @@ private:
 
     /// At 1/16, 1/8, 1/4, 3/8, 1/2, 3/4 and 1 of the run, keeps the Einstein estimates of the data so far (the shear
     /// stress is re-estimated from its series at the end).
+    /// s and steps count from the start of the measurement; the prefix's time from measureStart.
     void recordPrefix(core::Index s, core::Index steps, core::Index every, core::Simulation<Law>& sim,
-                      const FdrMeasurements<Law>& fdr, std::chrono::steady_clock::time_point start)
+                      const FdrMeasurements<Law>& fdr, std::chrono::steady_clock::time_point start, double measureStart)
     {
         // Observations come every `every` steps: a prefix is taken at the last one before its end.
         const double fraction = static_cast<double>(s + every) / static_cast<double>(steps);
         if (prefixes_.size() >= kPrefixCount || fraction <= kPrefixFractions[prefixes_.size()]) return;
-        Prefix row{kPrefixFractions[prefixes_.size()], sim.time() - shearStartTime_,
+        Prefix row{kPrefixFractions[prefixes_.size()], sim.time() - measureStart,
                    wallBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                    sim.box().strain(), {}};
         const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -606,8 +630,9 @@ private:
     }
 
     /// Quenches a copy of the state at fixed strain to the minimum of E below it (frictionless scenes
-    /// only, checked by the configuration); the run itself is untouched.
-    void recordInherentStructure(const core::Simulation<Law>& sim, core::io::Series& series)
+    /// only, checked by the configuration); the run itself is untouched. Recorded always, averaged
+    /// only when `measuring` (after measure.discard-strain).
+    void recordInherentStructure(const core::Simulation<Law>& sim, core::io::Series& series, bool measuring)
     {
         core::ParticleSystem copy = sim.particles();
         const core::contact::Hertz elastic{{config_.material.effectiveModulus(), 0.0}};
@@ -618,7 +643,7 @@ private:
         const double pressure = p.trace() / 3.0, shearStress = -p(core::kFlowAxis, core::kGradientAxis);
         inherentPressure_->append(sim.stepCount(), sim.time(), &pressure);
         inherentShearStress_->append(sim.stepCount(), sim.time(), &shearStress);
-        inherentBlocks_->add(is.energy);
+        if (measuring) inherentBlocks_->add(is.energy);
     }
 
     void summarise(core::Simulation<Law>& sim, const std::vector<core::observe::BlockAverage>& blocks, double rate,

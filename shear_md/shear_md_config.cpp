@@ -44,7 +44,8 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"thermostat.friction", "1/s", "> 0 when thermostat.temperature > 0"},
         {"measure.msd", "", "0 or 1"},
         {"measure.probe-force", "N", ">= 0 (0: no probe force, no charges)"},
-        {"measure.max-lag", "s", ">= 0 (0: a sixteenth of the run)"},
+        {"measure.max-lag", "s", ">= 0 (0: a sixteenth of the measured run)"},
+        {"measure.discard-strain", "", ">= 0 and below shear.strain (needs shear.strain)"},
         {"measure.fit-from", "", "0 <= fraction < 1"},
         {"measure.charge-seed", "", "any unsigned integer"},
         {"measure.switch-on-force", "N", ">= 0 (0: none); not together with measure.probe-force"},
@@ -110,6 +111,7 @@ po::options_description describe(ShearMdConfig& c)
     d.add_options()("measure.msd", core::run::defaulted(&c.msdFlag), helpText("measure.msd", "measure the MSD along z and D_z per species").c_str());
     key("measure.probe-force", &c.probeForce, "probe force f on each particle, +-f along z (mobility, T_eff)");
     key("measure.max-lag", &c.maxLag, "longest lag of the MSD and AD");
+    key("measure.discard-strain", &c.discardStrain, "strain of the start-up: the measurements (correlators, switch-on and ISF realisations, block averages, error-against-time prefixes, E_IS blocks) start after it; the series record it");
     key("measure.fit-from", &c.fitFrom, "start of the slope-fit window, as a fraction of max-lag");
     key("measure.charge-seed", &c.chargeSeed, "seed of the probe charges");
     key("measure.switch-on-force", &c.switchOnForce, "force of the switch-on protocol, on replicas of the unperturbed run");
@@ -196,6 +198,8 @@ void validate(const ShearMdConfig& c)
     require(c.msdFlag == 0 || c.msdFlag == 1, "measure.msd", c.msdFlag);
     require(c.probeForce >= 0.0 && std::isfinite(c.probeForce), "measure.probe-force", c.probeForce);
     require(c.maxLag >= 0.0 && std::isfinite(c.maxLag), "measure.max-lag", c.maxLag);
+    require(c.discardStrain >= 0.0 && std::isfinite(c.discardStrain) && (c.discardStrain == 0.0 || (c.duration == 0.0 && c.discardStrain < c.strain)),
+            "measure.discard-strain", c.discardStrain);
     require(c.fitFrom >= 0.0 && c.fitFrom < 1.0, "measure.fit-from", c.fitFrom);
     require(c.switchOnForce >= 0.0 && std::isfinite(c.switchOnForce), "measure.switch-on-force", c.switchOnForce);
     require(c.switchOnRealisations >= 2, "measure.switch-on-realisations", c.switchOnRealisations);

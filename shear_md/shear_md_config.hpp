@@ -49,6 +49,7 @@ struct ShearMdConfig {
     int msdFlag = 0;              ///< measure.msd (0/1): MSD along z per species, D_z
     double probeForce = 0.0;      ///< measure.probe-force f [N]: charges ±1, mobility χ_z and T_eff (0 = none)
     double maxLag = 0.0;          ///< measure.max-lag [s]: longest lag of the correlators (0 = a sixteenth of the run)
+    double discardStrain = 0.0;   ///< measure.discard-strain: the start-up sheared before anything is measured (the series still record it)
     double fitFrom = 0.5;         ///< measure.fit-from: slopes fitted on lags in [fit-from·max-lag, max-lag]
     std::uint64_t chargeSeed = 1; ///< measure.charge-seed
     double switchOnForce = 0.0;   ///< measure.switch-on-force f [N]: replicas with the force switched on (0 = none)

@@ -113,7 +113,7 @@ add_test(NAME cli.threads
 # Random kills from outside (tests/cli/random_kills.sh): 3 seeded moments per program in CI, 20
 # (another seed) under the label validation.
 set(GRANTHERM_KILL_SHEAR $<TARGET_FILE:shear_md> --particles.count 200 --packing.phi 0.66 --contact.friction 0.3
-    --shear.strain 0.01 --output.samples 40 --output.snapshot-strain 0.003 --run.checkpoint-interval 0.2)
+    --shear.strain 0.01 --measure.discard-strain 0.003 --output.samples 40 --output.snapshot-strain 0.003 --run.checkpoint-interval 0.2)
 set(GRANTHERM_KILL_ANNEAL $<TARGET_FILE:edwards_anneal> --schedule ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_tree_long.ini
     --particles.count 64 --packing.phi 0.68 --prepare.compression-time 30 --run.checkpoint-interval 0.2)
 add_test(NAME cli.random_kills

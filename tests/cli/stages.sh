@@ -112,5 +112,23 @@ for species in all large small; do
     done
 done
 h5dump -a /results/all/D_z/not_measured_because unmeasured.h5 > /dev/null 2>&1 && fail "a measured D_z carries a not-measured reason"
-echo "stages test: prepare -> file -> shear identical to one run; layout and units checked ($datasets datasets)"
+# measure.discard-strain: the start-up is sheared, recorded in the series and not measured: the
+# error-against-time prefixes begin after it, and the series and the run's last state are those
+# of the same shear without the discard (the measurements only watch).
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --shear.rate 1000 \
+    --measure.msd 1 --measure.probe-force 1e-3 --out whole.h5 > whole.log 2>&1 || fail "the run without a discard failed"
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --shear.rate 1000 \
+    --measure.msd 1 --measure.probe-force 1e-3 --measure.discard-strain 2e-3 --out discarded.h5 > discarded.log 2>&1 \
+    || fail "the run with measure.discard-strain failed: $(tail -2 discarded.log)"
+first=$(h5dump -d /results/error_vs_time/strain discarded.h5 | grep -m1 '(0):' | sed 's/.*(0): *//; s/,.*//')
+awk -v s="$first" 'BEGIN { exit !(s >= 2e-3) }' || fail "the first prefix after the discard lies at strain $first, below 2e-3"
+h5diff -q whole.h5 discarded.h5 /observables/elastic_energy/value /observables/elastic_energy/value \
+    || fail "the discard changed the recorded series"
+h5diff -q -d 0 whole.h5 discarded.h5 /results/sigma_xy /results/sigma_xy > /dev/null 2>&1 \
+    && fail "the discard did not change the averages (they must start after it)"
+"$exe" "${common[@]}" --run.stages shear --packing.from prep.h5 --measure.discard-strain 4e-3 --out bad.h5 \
+    > bad.log 2>&1 && fail "a discard of the whole strain was accepted"
+grep -q "measure.discard-strain" bad.log || fail "the rejection does not name measure.discard-strain"
+[ -e bad.h5 ] && fail "a rejected run left its output"
+echo "stages test: prepare -> file -> shear identical to one run; layout and units checked ($datasets datasets); discard-strain checked"
 echo "1 passed, 0 failed"
