@@ -15,11 +15,17 @@ ergodicity:
   scene: data/scenes/emulsion_N200_phi0.66.ini
   particles: 200             # the scene's N (resource requests only)
   shear:
-    strain: 1
-    samples: 4000
-    probe_force: 0.01        # Einstein route: permanent probe force [N] (f/(P d_L^2) = 0.04 for P = 2.6e7 Pa)
-    max_lag: 0               # longest lag of the MSD and AD fits [s] (0: a sixteenth of the run, 6.3e-5 s here)
-    inherent_every: 20       # observations between quenches to the inherent structure (200 quenches)
+    # The protocol measured for T_eff at this state (docs/ergodicity-test.md, "T_eff: window,
+    # start-up, rate"): the state does not age, chi_z converges, but the MSD and the mobility
+    # reach their long-time slopes only beyond strain ~0.25-1, and the start-up lasts strain ~2.
+    # Here, in the default study's time: strain 5, the first strain discarded, a lag window of
+    # strain 0.5 (5.0e-4 s at I = 1e-3, within ~5% of the strain-1 window's T_eff).
+    strain: 5
+    discard_strain: 1
+    samples: 20000
+    probe_force: 0.01        # Einstein route: permanent probe force [N] (f/(P d_L^2) = 0.04 for P = 2.4e7 Pa)
+    max_lag: 5.0e-4          # longest lag of the MSD and AD fits [s]: strain 0.5
+    inherent_every: 100      # observations between quenches to the inherent structure (200 quenches)
   ensemble:
     # replica_exchange, canonical mode: 33 rungs T = 3 ... 120 (units of E/N of the prepared
     # packing, geometric, ratio 1.122: neighbour acceptance 0.12-0.3), from below T_eff (3.6 here)

@@ -107,13 +107,14 @@ rule ergodicity_shear:
     output: f"{ER}/shear.h5"
     log: f"{ER}/logs/shear.log"
     params: exe=SHEAR_MD, scene=E_SCENE, strain=E_SHEAR["strain"], samples=E_SHEAR["samples"],
-            probe=E_SHEAR["probe_force"], max_lag=E_SHEAR["max_lag"], inherent=E_SHEAR["inherent_every"]
+            probe=E_SHEAR["probe_force"], max_lag=E_SHEAR["max_lag"], inherent=E_SHEAR["inherent_every"],
+            discard=E_SHEAR.get("discard_strain", 0)
     threads: 1
     resources: runtime=lambda w: shear_minutes(), mem_mb=memory(E_N)
     group: lambda w: short(shear_minutes())
     shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} --run.stages shear --packing.from {input.prep} "
            "--shear.strain {params.strain} --output.samples {params.samples} --measure.msd 1 "
-           "--measure.probe-force {params.probe} --measure.max-lag {params.max_lag} "
+           "--measure.probe-force {params.probe} --measure.max-lag {params.max_lag} --measure.discard-strain {params.discard} "
            "--measure.inherent-every {params.inherent} > {log} 2>&1"
 
 rule ergodicity_shear_rate:
@@ -123,7 +124,8 @@ rule ergodicity_shear_rate:
     log: f"{ER}/logs/shear_I{{inertial}}.log"
     params: exe=SHEAR_MD, scene=E_SCENE, probe=E_SHEAR["probe_force"], inherent=E_SHEAR["inherent_every"],
             strain=lambda w: rate_entry(w.inertial)["strain"], samples=lambda w: rate_entry(w.inertial)["samples"],
-            max_lag=lambda w: float(E_SHEAR["max_lag"]) * scene_inertial_number() / float(w.inertial)
+            max_lag=lambda w: float(E_SHEAR["max_lag"]) * scene_inertial_number() / float(w.inertial),
+            discard=E_SHEAR.get("discard_strain", 0)
     priority: 5
     threads: 1
     resources: runtime=lambda w: shear_minutes(rate_entry(w.inertial)["strain"], w.inertial), mem_mb=memory(E_N)
@@ -131,7 +133,7 @@ rule ergodicity_shear_rate:
     shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} --run.stages shear --packing.from {input.prep} "
            "--shear.inertial-number {wildcards.inertial} --shear.strain {params.strain} --output.samples {params.samples} "
            "--measure.msd 1 --measure.probe-force {params.probe} --measure.max-lag {params.max_lag} "
-           "--measure.inherent-every {params.inherent} > {log} 2>&1"
+           "--measure.discard-strain {params.discard} --measure.inherent-every {params.inherent} > {log} 2>&1"
 
 rule ensemble:
     # canonical replica exchange on the rungs' temperatures (units of E/N of the prepared packing)
