@@ -105,8 +105,8 @@ StressSummary summarise(const std::vector<double>& pressure, const std::vector<d
     return s;
 }
 
-/// X_IS of the quenches `keep` accepts: the crossing of their ⟨E_IS⟩(T) with the target; NaN
-/// without one or with a rung left empty.
+/// X_IS of the quenches `keep` accepts: the crossing of their ⟨E_IS⟩(T) with the target, over the
+/// rungs that keep ≥ 2 of them; NaN without a crossing or with fewer than 2 such rungs.
 double crossing(const std::vector<Sample>& samples, const std::vector<double>& temperatures, double target,
                 const std::function<bool(const EnsembleQuench&)>& keep)
 {
@@ -118,10 +118,11 @@ double crossing(const std::vector<Sample>& samples, const std::vector<double>& t
     }
     std::vector<double> t, e;
     for (std::size_t k = 0; k < temperatures.size(); ++k) {
-        if (count[k] < 2.0) return kNaN;
+        if (count[k] < 2.0) continue; // a rung whose minima all lie outside the window: not on the curve
         t.push_back(temperatures[k]);
         e.push_back(sum[k] / count[k]);
     }
+    if (t.size() < 2) return kNaN;
     const auto x = EnergyCurve(t, e).inverse(target);
     return x ? *x : kNaN;
 }
@@ -222,17 +223,35 @@ FlatMeasureAnalysis analyseFlatMeasure(const std::vector<EnsembleQuenches>& file
         return t;
     };
     for (Index k = 0; k < static_cast<Index>(temperatures.size()); ++k) out.trends.push_back(trendOf(k));
-    out.pooled = trendOf(-1);
+    // The trend that moves X: at the crossing, so pooled over the rungs within a factor
+    // kNearCrossing of X_IS (the slope falls with T over the ladder: at the shear's energy only the
+    // rungs that sample it count); over every rung when there is no X_IS.
+    constexpr double kNearCrossing = 1.5;
+    const double xIs = inherent.compactivity.value;
+    const auto near = [&](Index k) {
+        return !std::isfinite(xIs) || std::abs(std::log(temperatures[static_cast<std::size_t>(k)] / xIs)) <= std::log(kNearCrossing);
+    };
+    const auto pooledNear = [&](const std::vector<Index>& pick) {
+        auto g = groupsOf(pick, -1);
+        for (std::size_t k = 0; k < g.size(); ++k)
+            if (!near(static_cast<Index>(k))) g[k].clear();
+        return fitWithin(g);
+    };
     {
-        std::vector<double> shifts;
+        const Fit f = pooledNear(everyBlock);
+        std::vector<double> slopes, varianceSlopes, shifts;
         for (const auto& pick : picks) {
-            const Fit b = fitWithin(groupsOf(pick, -1));
+            const Fit b = pooledNear(pick);
+            slopes.push_back(b.slope);
+            varianceSlopes.push_back(b.varianceSlope);
             shifts.push_back(0.5 * b.slope + 0.125 * b.varianceSlope);
         }
-        out.inverseShift = 0.5 * out.pooled.slope + 0.125 * out.pooled.varianceSlope;
+        out.pooled = {kNaN, f.n, f.meanE, f.spreadE, f.meanL, f.slope, sd(slopes), f.variance, f.varianceSlope, sd(varianceSlopes)};
+        for (Index k = 0; k < static_cast<Index>(temperatures.size()); ++k)
+            if (near(k)) out.pooledRungs.push_back(k);
+        out.inverseShift = 0.5 * f.slope + 0.125 * f.varianceSlope;
         out.inverseShiftError = sd(shifts);
     }
-    const double xIs = inherent.compactivity.value;
     if (std::isfinite(xIs)) {
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t k = 0; k < temperatures.size(); ++k)

@@ -43,7 +43,8 @@ struct FlatMeasureAnalysis {
     core::edwards::FlatMeasureEstimate estimate;
     Index minima = 0, saddles = 0, floppy = 0, empty = 0; ///< quenches by basin kind; only minima enter
     std::vector<HessianTrend> trends;   ///< per rung
-    HessianTrend pooled;                ///< within rungs, all rungs
+    HessianTrend pooled;                ///< within rungs, over the rungs within a factor 1.5 of X_IS (all without X_IS)
+    std::vector<Index> pooledRungs;     ///< which rungs those are
     Index crossingRung = -1;            ///< the rung nearest X_IS (−1 without X_IS)
     /// ½ ∂_E μ_L + ⅛ ∂_E σ²_L from the pooled trend [1/J], and X from 1/X = 1/X_IS + that (the
     /// harmonic-Gaussian approximation of the flat X_E; NaN when 1/X ≤ 0) [J].

@@ -4,6 +4,8 @@
 
 #include "report_format.hpp"
 
+// property_tree includes boost/bind.hpp, which asks for this to keep its old placeholders quiet.
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
@@ -165,8 +167,9 @@ std::string flatMeasureSections(const Comparison& c, const FlatMeasureAnalysis& 
         std::ostringstream p;
         p << "In the harmonic limit, at the peak of the thermal P_T(E), 1/X_flat = 1/T + ½ ∂_E μ_L + ⅛ ∂_E σ²_L, with μ_L and σ²_L "
              "the mean and variance of L = ln det′H among the minima at energy E (physics.md §6.3b): stiffer high-energy minima "
-             "(∂_E μ_L > 0) pull X_flat below X_IS. Measured within each rung (and pooled within rungs), errors by a bootstrap over "
-             "blocks. The pooled shift ½∂μ + ⅛∂σ² = "
+             "(∂_E μ_L > 0) pull X_flat below X_IS. Measured within each rung, and pooled within the "
+          << f.pooledRungs.size() << " rungs within a factor 1.5 of X_IS (the slope falls with T* along the ladder; at the shear's energy "
+             "those rungs count), errors by a bootstrap over blocks. The pooled shift ½∂μ + ⅛∂σ² = "
           << withError(f.inverseShift, f.inverseShiftError) << " J⁻¹ against 1/X_IS = " << show(1.0 / c.compactivity.value)
           << " J⁻¹ gives X ≈ " << withError(f.harmonicGaussianCompactivity, f.harmonicGaussianError) << " J ("
           << show(f.harmonicGaussianCompactivity / c.effectiveTemperature, 3) << " T_eff). This approximation needs harmonic basins; "
@@ -181,7 +184,7 @@ std::string flatMeasureSections(const Comparison& c, const FlatMeasureAnalysis& 
     };
     for (std::size_t k = 0; k < f.trends.size(); ++k)
         row(f.trends[k], show(f.trends[k].temperature) + (static_cast<Index>(k) == f.crossingRung ? " (crossing)" : ""));
-    row(f.pooled, "pooled within rungs");
+    row(f.pooled, "pooled within the rungs near the crossing");
     r << h.text(html);
 
     r << headingOf("Like with like: the stress of the inherent structures", html);
