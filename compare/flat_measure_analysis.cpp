@@ -6,6 +6,7 @@
 #include "compactivity.hpp"
 
 #include "core/edwards/basin_harmonics.hpp"
+#include "core/observe/running_stats.hpp"
 #include "core/random/random_stream.hpp"
 
 #include <algorithm>
@@ -26,17 +27,7 @@ struct Sample {
     Index block;
 };
 
-double sd(const std::vector<double>& v)
-{
-    std::vector<double> ok;
-    for (const double x : v)
-        if (std::isfinite(x)) ok.push_back(x);
-    if (ok.size() < 2) return kNaN;
-    const double m = std::accumulate(ok.begin(), ok.end(), 0.0) / static_cast<double>(ok.size());
-    double s = 0.0;
-    for (const double x : ok) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(ok.size() - 1));
-}
+double sd(const std::vector<double>& v) { return core::observe::finiteStandardDeviation(v); }
 
 double quantile(std::vector<double> v, double p)
 {

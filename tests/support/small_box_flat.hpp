@@ -44,18 +44,7 @@ inline QuenchedMinima sampleQuenchedMinima(const std::vector<double>& temperatur
     const auto& cat = shippedCatalogue();
     QuenchedMinima out;
     for (int r = 0; r < runs; ++r) {
-        const std::uint64_t seed = seedBase + static_cast<std::uint64_t>(r);
-        core::edwards::SamplerParams params;
-        params.allImages = true;
-        core::SimulationState start;
-        start.particles = quenchedStart(s, seed);
-        start.box = s.box;
-        auto replicas = core::edwards::makeEdwardsReplicas(start, s.hertz, params, core::edwards::ExchangeMode::Canonical, 0.0,
-                                                           temperatures, seed);
-        for (auto& rep : replicas) rep.sampler().recheckTimeStep();
-        core::edwards::ReplicaExchange<core::edwards::EdwardsReplica> exchange(std::move(replicas),
-                                                                                core::edwards::ExchangeLadder(temperatures, seed), 50);
-        for (Index k = 0; k < equilibration; ++k) exchange.step();
+        auto exchange = smallBoxExchange(s, temperatures, seedBase + static_cast<std::uint64_t>(r), equilibration);
         for (Index q = 0; q < quenches; ++q) {
             for (Index k = 0; k < between; ++k) exchange.step();
             for (std::size_t rung = 0; rung < temperatures.size(); ++rung) {

@@ -99,14 +99,13 @@ inline void bookQuench(const core::enumerate::SmallSystem& s, const std::vector<
         run.counts[static_cast<std::size_t>(k)] += 1.0;
 }
 
-/// Occupations of the quenched minima at every rung of one canonical replica-exchange run, the
-/// sampler of the ergodicity test (makeEdwardsReplicas in ExchangeMode::Canonical, all images,
-/// swaps every swapEvery steps): the replica at each rung is quenched every stepsBetween steps.
-inline std::vector<InherentRun> sampleInherentStructures(const core::enumerate::SmallSystem& s,
-                                                         const std::vector<core::enumerate::StationaryRecord>& catalogue,
-                                                         const std::vector<double>& temperatures, std::uint64_t seed,
-                                                         Index equilibrationSteps, Index quenches, Index stepsBetween,
-                                                         Index swapEvery = 50)
+/// The ergodicity test's sampler on the tiny box: canonical replica exchange (makeEdwardsReplicas
+/// in ExchangeMode::Canonical, all images, swaps every swapEvery steps) over `temperatures`, from
+/// a random quenched start, run for equilibrationSteps.
+inline core::edwards::ReplicaExchange<core::edwards::EdwardsReplica> smallBoxExchange(const core::enumerate::SmallSystem& s,
+                                                                                     const std::vector<double>& temperatures,
+                                                                                     std::uint64_t seed, Index equilibrationSteps,
+                                                                                     Index swapEvery = 50)
 {
     core::edwards::SamplerParams params;
     params.allImages = true;
@@ -119,6 +118,18 @@ inline std::vector<InherentRun> sampleInherentStructures(const core::enumerate::
     core::edwards::ReplicaExchange<core::edwards::EdwardsReplica> exchange(
         std::move(replicas), core::edwards::ExchangeLadder(temperatures, seed), swapEvery);
     for (Index k = 0; k < equilibrationSteps; ++k) exchange.step();
+    return exchange;
+}
+
+/// Occupations of the quenched minima at every rung of one canonical replica-exchange run
+/// (smallBoxExchange): the replica at each rung is quenched every stepsBetween steps.
+inline std::vector<InherentRun> sampleInherentStructures(const core::enumerate::SmallSystem& s,
+                                                         const std::vector<core::enumerate::StationaryRecord>& catalogue,
+                                                         const std::vector<double>& temperatures, std::uint64_t seed,
+                                                         Index equilibrationSteps, Index quenches, Index stepsBetween,
+                                                         Index swapEvery = 50)
+{
+    auto exchange = smallBoxExchange(s, temperatures, seed, equilibrationSteps, swapEvery);
     std::vector<InherentRun> out(temperatures.size());
     for (auto& run : out) run.counts.assign(catalogue.size(), 0.0);
     for (Index q = 0; q < quenches; ++q) {

@@ -4,6 +4,7 @@
 #include "core/edwards/flat_measure.hpp"
 
 #include "core/observe/mbar.hpp"
+#include "core/observe/running_stats.hpp"
 #include "core/random/random_stream.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -152,17 +153,7 @@ double slopeAt(const Density& d, const std::vector<double>& centres, double targ
     return coef(1) / scale;
 }
 
-double standardDeviation(const std::vector<double>& v)
-{
-    std::vector<double> ok;
-    for (const double x : v)
-        if (std::isfinite(x)) ok.push_back(x);
-    if (ok.size() < 2) return kNaN;
-    const double m = std::accumulate(ok.begin(), ok.end(), 0.0) / static_cast<double>(ok.size());
-    double q = 0.0;
-    for (const double x : ok) q += (x - m) * (x - m);
-    return std::sqrt(q / static_cast<double>(ok.size() - 1));
-}
+double standardDeviation(const std::vector<double>& v) { return observe::finiteStandardDeviation(v); }
 
 /// One rung's own estimate of ⟨E⟩_flat,X (importance sampling from that rung alone), NaN when its
 /// weights fail `thresholds`.

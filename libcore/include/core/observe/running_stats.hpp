@@ -4,6 +4,8 @@
 
 #include "core/types.hpp"
 
+#include <span>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -90,5 +92,15 @@ private:
     double min_ = std::numeric_limits<double>::infinity();
     double max_ = -std::numeric_limits<double>::infinity();
 };
+
+/// The sample standard deviation of the finite entries of `values` (bootstrap replicas, some of
+/// which may have failed as NaN); NaN with fewer than two.
+inline double finiteStandardDeviation(std::span<const double> values)
+{
+    RunningStats s;
+    for (const double v : values)
+        if (std::isfinite(v)) s.add(v);
+    return s.count() >= 2 ? s.standardDeviation() : std::numeric_limits<double>::quiet_NaN();
+}
 
 } // namespace core::observe
