@@ -41,6 +41,11 @@ check one-temperature "has 1 temperature" "${base[@]}" --ladder.temperatures "1"
 check no-temperature "has 0 temperature" "${base[@]}" --ladder.temperatures ""
 check unsorted "not sorted" "${base[@]}" --ladder.temperatures "1 3 2"
 check equal "not sorted" "${base[@]}" --ladder.temperatures "1 1"
+# An --out that cannot be written fails before the ladder runs, not at its final rename.
+mkdir -p isdir.h5 tmpdir.h5.tmp
+unwritten=(--packing.from prep.h5 --run.steps 2000 --ladder.swap-every 10 --measure.sample-every 50 --ladder.temperatures "1 2")
+check out-directory "is a directory" "${unwritten[@]}" --out isdir.h5
+check tmp-directory "is a directory" "${unwritten[@]}" --out tmpdir.h5
 check zero "temperature 1 is 0" "${base[@]}" --ladder.temperatures "0 1"
 check negative "temperature 2 is -1" "${base[@]}" --ladder.temperatures "0.5,-1"
 check not-a-number "'x' is not a number" "${base[@]}" --ladder.temperatures "1 x"

@@ -21,6 +21,9 @@
 #include <utility>
 #include <vector>
 
+#include <sys/statvfs.h>
+#include <unistd.h>
+
 namespace core::run {
 
 /// One scene key: its unit and its allowed range, in one table so that --help, validation
@@ -170,6 +173,15 @@ inline void requireOutput(const std::string& out, bool resume)
     const std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
     if (!std::filesystem::is_directory(dir))
         throw InputError("--out = '" + out + "': the directory '" + dir.string() + "' does not exist");
+    // Checked before the run, not at its end: a run of hours must not end in a failed rename.
+    for (const std::string& path : {out, out + ".tmp", out + ".checkpoint.h5"})
+        if (std::filesystem::is_directory(path))
+            throw InputError("--out = '" + out + "': '" + path + "' is a directory; allowed: a file name (the output, its .tmp and its .checkpoint.h5)");
+    if (::access(dir.c_str(), W_OK) != 0)
+        throw InputError("--out = '" + out + "': the directory '" + dir.string() + "' is not writable");
+    struct statvfs space {};
+    if (::statvfs(dir.c_str(), &space) == 0 && space.f_bavail == 0)
+        throw InputError("--out = '" + out + "': the file system of '" + dir.string() + "' has no free space");
     if (resume && !std::filesystem::is_regular_file(out + ".checkpoint.h5"))
         throw InputError("--resume: no checkpoint '" + out + ".checkpoint.h5' to continue from");
 }
