@@ -266,7 +266,16 @@ void writeFlatMeasureJson(std::ostream& j, const Comparison& c, const FlatMeasur
       << ", \"largest_share\": " << number(e.diagnostics.largestShare) << ", \"pareto_k\": " << number(e.diagnostics.paretoShape)
       << ", \"rung_overlap\": " << number(e.rungOverlap) << ", \"single_rung_p\": " << number(e.consistencyPValue) << "},\n"
       << "    \"determined\": " << (e.determined ? "true" : "false") << ", \"reason\": " << quoted(e.reason) << ",\n"
-      << "    \"hessian_trend_pooled\": " << trend(flat->pooled) << ",\n    \"hessian_trend\": [";
+      << "    \"curve\": [";
+    // ⟨E⟩_flat(X) and ln Ω(E) with their errors and the weights' ESS, for a figure or a check.
+    for (std::size_t k = 0; k < e.curveCompactivity.size(); ++k)
+        j << (k ? ", " : "") << "{\"X\": " << number(e.curveCompactivity[k]) << ", \"E_flat\": " << number(e.curveEnergy[k].value)
+          << ", \"E_flat_err\": " << number(e.curveEnergy[k].error) << ", \"effective_samples\": " << number(e.curveDiagnostics[k].effectiveSamples) << "}";
+    j << "],\n    \"ln_Omega\": [";
+    for (std::size_t b = 0; b < e.densityEnergy.size(); ++b)
+        j << (b ? ", " : "") << "{\"E\": " << number(e.densityEnergy[b]) << ", \"ln_Omega\": " << number(e.logDensity[b].value) << ", \"err\": "
+          << number(e.logDensity[b].error) << ", \"effective_samples\": " << number(e.densityEffectiveSamples[b]) << "}";
+    j << "],\n    \"hessian_trend_pooled\": " << trend(flat->pooled) << ",\n    \"hessian_trend\": [";
     for (std::size_t k = 0; k < flat->trends.size(); ++k) j << (k ? ", " : "") << trend(flat->trends[k]);
     j << "],\n    \"inverse_shift\": " << number(flat->inverseShift) << ", \"inverse_shift_err\": " << number(flat->inverseShiftError)
       << ",\n    \"harmonic_gaussian_X\": " << number(flat->harmonicGaussianCompactivity) << ", \"harmonic_gaussian_X_err\": "

@@ -104,7 +104,9 @@ TEST(FlatMeasure, RecoversTheCompactivityOfAKnownDensityOfStatesByBothRoutes)
     EXPECT_GT(e.consistencyPValue, 0.01);
     EXPECT_GE(e.consistencyRungs, 2);
     EXPECT_GT(e.rungOverlap, 0.03);
-    // ⟨E⟩_flat(X) = μ − s²/X along the curve, where the samples cover it (X within the ladder).
+    // ⟨E⟩_flat(X) = μ − s²/X along the curve (41 log-spaced X by default), where the samples cover
+    // it (X within the ladder).
+    EXPECT_EQ(e.curveCompactivity.size(), 41u);
     for (std::size_t c = 0; c < e.curveCompactivity.size(); ++c) {
         const double x = e.curveCompactivity[c];
         if (x < ladder().front() || x > ladder().back()) continue;

@@ -94,6 +94,17 @@ double solveCompactivity(const Pooled& p, double target, double lo, double hi, s
 
 struct Density {
     std::vector<double> logDensity, effective;
+    /// ln Σ_b Ω_b over the bins that hold samples: the common offset the report removes (ln Ω is
+    /// known up to a constant, and a replica may leave any single bin empty).
+    double logTotal() const
+    {
+        double top = -std::numeric_limits<double>::infinity();
+        for (const double v : logDensity) top = std::max(top, v);
+        double s = 0.0;
+        for (const double v : logDensity)
+            if (std::isfinite(v)) s += std::exp(v - top);
+        return top + std::log(s);
+    }
 };
 
 /// ln Ω on fixed bins from the X → ∞ weights w_n = e^{−D_n}, with each bin's Kish ESS.
@@ -212,7 +223,8 @@ FlatMeasureEstimate estimateFlatMeasure(const std::vector<FlatSample>& samples, 
 
     // The report's curves on fixed grids (the same for every bootstrap replica).
     out.curveCompactivity = settings.curveCompactivity;
-    for (Index c = 0; out.curveCompactivity.empty() && c < settings.curvePoints; ++c) {
+    const bool grid = out.curveCompactivity.empty();
+    for (Index c = 0; grid && c < settings.curvePoints; ++c) {
         const double u = settings.curvePoints > 1 ? static_cast<double>(c) / static_cast<double>(settings.curvePoints - 1) : 0.0;
         out.curveCompactivity.push_back(std::exp(std::log(t.front() / 30.0) + u * std::log(30.0 * t.back() / (t.front() / 30.0))));
     }
@@ -254,7 +266,7 @@ FlatMeasureEstimate estimateFlatMeasure(const std::vector<FlatSample>& samples, 
         const Density d = logDensity(p, edges);
         slopes.push_back(slopeAt(d, centres, settings.targetEnergy));
         for (std::size_t c = 0; c < curve.size(); ++c) curve[c].push_back(flatMeanEnergy(p.samples, p.mbar.logDenominator, out.curveCompactivity[c]));
-        for (std::size_t b = 0; b < centres.size(); ++b) logD[b].push_back(d.logDensity[b] - d.logDensity[0]);
+        for (std::size_t b = 0; b < centres.size(); ++b) logD[b].push_back(d.logDensity[b] - d.logTotal());
         if (std::isfinite(x)) {
             const double pooledMean = flatMeanEnergy(p.samples, p.mbar.logDenominator, x);
             for (Index k = 0; k < rungs; ++k) rungDiff[static_cast<std::size_t>(k)].push_back(singleRungEnergy(p, k, x, settings.thresholds) - pooledMean);
@@ -270,7 +282,7 @@ FlatMeasureEstimate estimateFlatMeasure(const std::vector<FlatSample>& samples, 
     out.compactivityFromSlope = {slope > 0.0 ? 1.0 / slope : kNaN, standardDeviation(inverse)};
     for (std::size_t c = 0; c < curve.size(); ++c)
         out.curveEnergy.push_back({flatMeanEnergy(samples, full.mbar.logDenominator, out.curveCompactivity[c]), standardDeviation(curve[c])});
-    for (std::size_t b = 0; b < centres.size(); ++b) out.logDensity.push_back({density.logDensity[b] - density.logDensity[0], standardDeviation(logD[b])});
+    for (std::size_t b = 0; b < centres.size(); ++b) out.logDensity.push_back({density.logDensity[b] - density.logTotal(), standardDeviation(logD[b])});
 
     // The single rungs against the pooled answer: the differences d_k = ⟨E⟩_k − ⟨E⟩_pooled at X over
     // the rungs whose own weights pass, χ² = dᵀ Σ⁺ d with Σ their covariance over the same replicas

@@ -86,7 +86,7 @@ struct FlatMeasureEstimate {
     std::vector<Bootstrapped> curveEnergy;   ///< ⟨E⟩_flat,X [J]
     std::vector<observe::ImportanceDiagnostics> curveDiagnostics; ///< of the flat weights at each X
     std::vector<double> densityEnergy;       ///< bin centres [J]
-    std::vector<Bootstrapped> logDensity;    ///< ln Ω(E) + const per bin [ln(1/J)]
+    std::vector<Bootstrapped> logDensity;    ///< ln Ω(E) per bin, less ln Σ_b Ω_b [ln(1/J)]
     std::vector<double> densityEffectiveSamples; ///< Kish ESS of the flat (X → ∞) weights in each bin
 };
 
