@@ -269,6 +269,11 @@ void requireCanonicalEnsemble(const core::io::H5File& f, const std::string& path
 
 } // namespace
 
+bool hasBasinData(const std::string& path)
+{
+    return core::io::H5File::openReadOnly(path).hasObject("/ladder/inherent/log_det_hessian/value");
+}
+
 EnsembleQuenches readEnsembleQuenches(const std::string& path, core::Index blocks)
 {
     const core::io::H5File f = core::io::H5File::openReadOnly(path);

@@ -120,6 +120,9 @@ struct EnsembleQuenches {
     std::vector<EnsembleQuench> quenches;
 };
 
+/// Whether a replica_exchange file carries the basins of its quenches (measure.basins = 1).
+bool hasBasinData(const std::string& path);
+
 /// @throws core::InputError naming the file: not a canonical replica_exchange file, no basin data
 ///         (run with measure.basins = 1), or too few quenches for `blocks`
 EnsembleQuenches readEnsembleQuenches(const std::string& path, core::Index blocks);

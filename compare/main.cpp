@@ -178,13 +178,16 @@ int main(int argc, char** argv)
         // The flat measure, the paper's, from the ensemble's minima (replica_exchange with basins).
         std::optional<compare::FlatMeasureAnalysis> flat;
         if (!c.anneal.empty() && c.anneal.front().program == "replica_exchange") {
-            try {
+            // Files without basin data (measure.basins = 0, or older) leave it not computed, with
+            // the reason; anything else wrong with them is bad input (exit 2).
+            for (const auto& p : annealPaths)
+                if (context.flatNote.empty() && !compare::hasBasinData(p))
+                    context.flatNote = p + ": no basin data under /ladder/inherent (the flat measure needs replica_exchange measure.basins = 1)";
+            if (context.flatNote.empty()) {
                 std::vector<compare::EnsembleQuenches> files;
                 for (const auto& p : annealPaths) files.push_back(compare::readEnsembleQuenches(p, ensembleBlocks));
                 flat = compare::analyseFlatMeasure(files, c, flatBootstrap, settings.seed);
                 context.flat = &*flat;
-            } catch (const core::InputError& e) {
-                context.flatNote = e.what();
             }
         }
         std::optional<compare::RateStudy> rates;

@@ -88,6 +88,9 @@ check() {  # check <name> <expected words in message> <args...>
 check elastic        "--energy inherent"  --shear shear.h5 --anneal hot.h5 --out out --blocks 4
 check too-many       "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 40 --out out --blocks 4
 check one-block      "--ensemble-blocks"  --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 1 --out out --blocks 4
+"$exchange" --packing.from prep.h5 --ladder.temperatures "1 1.1 1.2" --ladder.swap-every 20 --measure.sample-every 20 --run.steps 2000 \
+    --measure.quench-every 100 --sampler.seed 7 --out otherladder.h5 > otherladder.log || fail "the other ladder's run failed"
+check two-ladders    "rung"              --shear shear.h5 --energy inherent --anneal hot.h5 --anneal otherladder.h5 --ensemble-blocks 4 --out out --blocks 4
 echo '{"X_E": 1' > broken.json
 check bad-summary    "--paper-method-summary" --shear shear.h5 --energy inherent --anneal hot.h5 --ensemble-blocks 4 --out out --blocks 4 --paper-method-summary broken.json
 check rate-elastic   "--rate-shear"       --shear shear.h5 --rate-shear shear.h5 --anneal hot.h5 --out out --blocks 4
