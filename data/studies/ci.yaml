@@ -11,9 +11,10 @@ grid:                        # the D_z, chi_z, T_eff, T_K, stress figures
   friction: [frictional, frictionless]
   phi: ["0.6623"]
   rate: ["1e-2", "5e-3", "1e-3", "5e-4"]   # the paper's r; I = 10 r
-  force: ["0.03"]            # probe forces in units of P d_L^2 (P of the prepared packing)
+  force: ["0.03"]            # probe forces in units of P d_L^2 (P of the sheared unperturbed run)
   particles: 64              # null: the scenes' N = 1000
   strain: 0.5                # or a map rate -> strain
+  discard_strain: 0.1        # the start-up, not measured (measure.discard-strain)
   samples: 400
   reference_pressure: 1.0e+7 # [Pa] sets rates and forces of unjammed (P = 0) packings
 

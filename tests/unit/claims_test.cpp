@@ -2,8 +2,12 @@
 // The claims table's verdicts on made-up grids whose answer is known: T_eff flat in the rate with
 // 5% errors is "reproduced", T_eff ∝ γ̇ is "refuted", T_eff with 80% errors decides nothing; equal
 // species temperatures pass the zeroth law and a 2:1 split fails it; a pressure ∝ γ̇² (Bagnold, a
-// fluid) refutes shear-jamming and a rate-independent one reproduces it.
+// fluid) refutes shear-jamming and a rate-independent one reproduces it; a mobility whose probes
+// change D_z decides nothing; T_K exponents are tested in their own regime, the viscosity's as a
+// trend, the yield stress by the plateau of σ_xy; Holm's correction keeps a strong refutation and
+// drops a marginal one.
 #include "claims.hpp"
+#include "study_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -113,6 +117,144 @@ TEST(Claims, EveryRowHasAVerdictAndANumberOrAReason)
         EXPECT_FALSE(c.ours.empty()) << c.claim;
         EXPECT_FALSE(c.statistic.empty()) << c.claim;
     }
+}
+
+/// Frictional states at three φ whose T_K ∝ γ̇^low over the three slowest rates and ∝ γ̇^high
+/// from the third to the fourth, with T_K/(γ̇ d)² at the fastest rate `spread`-fold apart across φ.
+study::StudyData kineticGrid(double low, double high, double spread)
+{
+    study::StudyData s;
+    const double rates[] = {3e1, 1e2, 1e3, 1e4};
+    const char* names[] = {"3e-5", "1e-4", "1e-3", "1e-2"};
+    const char* phis[] = {"0.6428", "0.6623", "0.7251"};
+    for (int f = 0; f < 3; ++f) {
+        const double atTop = 1e-10 * std::pow(spread, f / 2.0);
+        for (int k = 0; k < 4; ++k) {
+            study::GridPoint p;
+            p.friction = "frictional";
+            p.phi = phis[f];
+            p.rate = names[k];
+            p.shearRate = {rates[k], 0.0, "1/s", ""};
+            p.largeDiameter = 1e-4;
+            const double tk = k == 3 ? atTop : atTop * std::pow(rates[3] / rates[2], -high) * std::pow(rates[k] / rates[2], low);
+            p.kineticAll = m(tk, 0.02);
+            p.stress = m(1e6, 0.02, "Pa");
+            s.grid.push_back(p);
+        }
+    }
+    return s;
+}
+
+TEST(Claims, KineticExponentsAreTestedInTheirOwnRegimeAndOnlyWithFriction)
+{
+    // 0.8 at the slow end and 1.26 at the top, T_K at the top the same for every φ: both reproduced
+    const auto both = study::evaluateClaims(kineticGrid(0.8, 1.26, 1.0));
+    const auto high = rowsOf(both, "T_K ∝ γ̇^1.26"), jammed = rowsOf(both, "T_K exponent 0.61-1.01");
+    ASSERT_EQ(high.size(), 3u);
+    ASSERT_EQ(jammed.size(), 3u);
+    for (const auto& c : high) EXPECT_EQ(c.verdict, "reproduced") << c.ours << " " << c.statistic;
+    for (const auto& c : jammed) EXPECT_EQ(c.verdict, "reproduced") << c.ours << " " << c.statistic;
+    // 1.9 at the slow end: outside the range, refuted
+    for (const auto& c : rowsOf(study::evaluateClaims(kineticGrid(1.9, 1.26, 1.0)), "T_K exponent 0.61-1.01"))
+        EXPECT_EQ(c.verdict, "refuted") << c.ours;
+    // T_K at the top still 20x apart across φ: the high-rate regime is not reached
+    for (const auto& c : rowsOf(study::evaluateClaims(kineticGrid(0.8, 1.26, 20.0)), "T_K ∝ γ̇^1.26")) {
+        EXPECT_EQ(c.verdict, "inconclusive");
+        EXPECT_NE(c.statistic.find("high-rate regime"), std::string::npos) << c.statistic;
+    }
+    // frictionless states get no row of the frictional claims
+    EXPECT_TRUE(rowsOf(study::evaluateClaims(grid("frictionless", "0.7251", 0.0, 0.05)), "T_K exponent 0.61-1.01").empty());
+}
+
+study::StudyData viscosityFlows(const std::vector<double>& exponents)
+{
+    study::StudyData s;
+    const char* phis[] = {"0.6318", "0.6428", "0.6623", "0.7251"};
+    for (std::size_t k = 0; k < exponents.size(); ++k) {
+        study::FlowFit f;
+        f.friction = "frictionless";
+        f.phi = phis[k];
+        f.viscosityExponent = {exponents[k], 0.05, "1", ""};
+        s.flows.push_back(f);
+    }
+    return s;
+}
+
+TEST(Claims, TheViscosityClaimIsATrendAcrossPhi)
+{
+    // the measured sequence: falls monotonically, past -1 at the densest; the trend is the claim
+    const char* claim = "the exponent of η/T_K^½";
+    const auto falls = rowsOf(study::evaluateClaims(viscosityFlows({-0.59, -1.01, -1.17, -1.26})), claim);
+    ASSERT_EQ(falls.size(), 1u);
+    EXPECT_EQ(falls[0].verdict, "reproduced") << falls[0].statistic;
+    EXPECT_EQ(rowsOf(study::evaluateClaims(viscosityFlows({-1.26, -1.17, -1.01, -0.59})), claim).at(0).verdict, "refuted");
+    EXPECT_EQ(rowsOf(study::evaluateClaims(viscosityFlows({-1.0, -1.02, -0.98, -1.0})), claim).at(0).verdict, "inconclusive");
+}
+
+/// One (friction, φ) with σ_xy ∝ γ̇^slope over four rates and a Herschel–Bulkley fit that failed.
+study::StudyData stressGrid(const std::string& friction, const std::string& phi, double slope)
+{
+    study::StudyData s = grid(friction, phi, 0.0, 0.05);
+    for (auto& p : s.grid) p.stress = m(5e7 * std::pow(p.shearRate.value / 1e3, slope), 0.05, "Pa");
+    study::FlowFit f;
+    f.friction = friction;
+    f.phi = phi;
+    f.yieldStress = {NAN, NAN, "Pa", ""};
+    s.flows.push_back(f);
+    return s;
+}
+
+TEST(Claims, TheYieldStressIsReadFromThePlateauWhereTheFitFails)
+{
+    const char* hb = "Herschel-Bulkley";
+    EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictional", "0.6623", 0.02)), hb).at(0).verdict, "reproduced");
+    EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictional", "0.6623", 1.0)), hb).at(0).verdict, "refuted");
+    // at frictionless 0.6428 the claim is the absence of a plateau
+    const char* none = "frictionless φ = 0.6428";
+    EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictionless", "0.6428", 1.0)), none).at(0).verdict, "reproduced");
+    EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictionless", "0.6428", 0.02)), none).at(0).verdict, "refuted");
+}
+
+TEST(Claims, AMobilityWithoutALinearProbeDecidesNothing)
+{
+    study::StudyData s = grid("frictionless", "0.6318", 0.0, 0.05);
+    for (auto& p : s.grid) {
+        p.mobilitySmall = m(1.64, 0.05, "s/kg"); // 1.64 against 1.27: refuted, were the probes linear
+        p.mobilityLarge = m(1.0, 0.05, "s/kg");
+        p.probes = {{"0.01", "1", {16.0, 2.0, "1", ""}, "non-linear"}, {"0.03", "1", {114.0, 20.0, "1", ""}, "non-linear"}};
+    }
+    const auto row = rowsOf(study::evaluateClaims(s), "χ_s/χ_l").at(0);
+    EXPECT_EQ(row.verdict, "inconclusive");
+    EXPECT_NE(row.statistic.find("linear response"), std::string::npos) << row.statistic;
+    s.grid.front().linearProbes = 2;
+    for (auto& p : s.grid) p.linearProbes = 2;
+    EXPECT_EQ(rowsOf(study::evaluateClaims(s), "χ_s/χ_l").at(0).verdict, "refuted");
+}
+
+TEST(Claims, LinearResponseNeedsTheDiffusionUnchangedAndKnown)
+{
+    EXPECT_EQ(study::linearResponse({1.05, 0.05, "1", ""}), "linear");
+    EXPECT_EQ(study::linearResponse({0.85, 0.1, "1", ""}), "linear");
+    EXPECT_EQ(study::linearResponse({16.0, 2.0, "1", ""}), "non-linear");
+    EXPECT_EQ(study::linearResponse({1.3, 0.05, "1", ""}), "non-linear");
+    EXPECT_EQ(study::linearResponse({1.1, 0.5, "1", ""}), "not established");
+    EXPECT_EQ(study::linearResponse({NAN, NAN, "1", ""}), "not established");
+}
+
+TEST(Claims, HolmKeepsAStrongRefutationAndDropsAMarginalOne)
+{
+    // three tests (p = 0.001, 0.03, 0.2) and an untested row: 0.001 <= 0.05/3 stays refuted,
+    // 0.03 > 0.05/2 does not survive, the rest keep their verdicts
+    std::vector<study::Claim> rows(4);
+    rows[0].verdict = "refuted", rows[0].pValue = 0.03;
+    rows[1].verdict = "refuted", rows[1].pValue = 0.001;
+    rows[2].verdict = "reproduced", rows[2].pValue = 0.2;
+    rows[3].verdict = "inconclusive";
+    study::adjustForMultipleTests(rows);
+    EXPECT_EQ(rows[0].adjusted, "not refuted after Holm");
+    EXPECT_EQ(rows[1].adjusted, "refuted");
+    EXPECT_EQ(rows[2].adjusted, "reproduced");
+    EXPECT_EQ(rows[3].adjusted, "inconclusive");
 }
 
 } // namespace

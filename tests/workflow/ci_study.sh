@@ -42,8 +42,15 @@ check "the page links the ergodicity report ($link)" '[ -n "$link" ] && [ -f "$r
 # The table: finite numbers, each equal to its source.
 rows=$(($(wc -l < "$report/table.tsv") - 1))
 check "table.tsv holds >= 80 fitted numbers ($rows)" [ "$rows" -ge 80 ]
-nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) { print $1 " " $2 " " $4 " = " $6 " +- " $7 }' "$report/table.tsv")
-check "every value and error in table.tsv is finite${nonfinite:+ (not: $nonfinite)}" [ -z "$nonfinite" ]
+# A NaN is allowed only where its source says why (flow_curves' not_measured_because on the fit:
+# a Herschel-Bulkley fit that cannot separate sigma_0 from A rate^n).
+nonfinite=""
+while IFS=$'\t' read -r quantity friction phi rate species value error unit source; do
+    object=${source#*:}
+    h5dump -A -g "${object%/*}" "${source%%:*}" 2> /dev/null | grep -q not_measured_because && continue   # the fit's group says why
+    nonfinite="$nonfinite [$quantity $friction $rate = $value +- $error]"
+done < <(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/)' "$report/table.tsv")
+check "every value and error in table.tsv is finite or says why not${nonfinite:+ (not:$nonfinite)}" [ -z "$nonfinite" ]
 mismatch=""
 checked=0
 derived=0
@@ -51,14 +58,16 @@ unsourced=""
 while IFS=$'\t' read -r quantity friction phi rate species value error unit source; do
     file=${source%%:*}
     object=${source#*:}
+    case "$source" in
+    "inverse-variance mean of "*|"ratio of "*) derived=$((derived + 1)); continue ;;   # a mean over runs or a ratio of two, no single file
+    esac
     case "$file" in
     *.h5) truth=$(h5dump -m %.17g -d "$object" "$file" 2> /dev/null | awk '/\(0\):/ { print $2; exit }') ;;
     *.json) truth=$(grep -oE "\"$object\": [-+0-9.eE]+" "$file" | head -1 | awk '{ print $2 }') ;;   # the number, not the unit entry
-    "inverse-variance mean of "*) derived=$((derived + 1)); continue ;;   # a mean over runs, no single file
     *) unsourced="$unsourced [$quantity: $source]"; continue ;;
     esac
     checked=$((checked + 1))
-    awk -v a="$value" -v b="$truth" 'BEGIN { d = a - b; if (d < 0) d = -d; s = (b < 0 ? -b : b); exit !(b != "" && d <= 1e-8 * s + 1e-300) }' \
+    awk -v a="$value" -v b="$truth" 'BEGIN { if (tolower(a) == "nan" && tolower(b) ~ /nan/) exit 0; d = a - b; if (d < 0) d = -d; s = (b < 0 ? -b : b); exit !(b != "" && d <= 1e-8 * s + 1e-300) }' \
         || mismatch="$mismatch [$quantity $friction $rate: $value vs $truth in $source]"
 done < <(tail -n +2 "$report/table.tsv")
 # Every row is checked against its file or is a mean over runs (68 + 16 of 84 in the CI study).
@@ -67,8 +76,11 @@ check "$checked table entries equal their HDF5 dataset or summary.json entry, $d
 
 # The claims table: one row per claim of the paper, each with a verdict, in claims.md and first on
 # the page (before the figures).
-claims=$(grep -c '^| [^-c]' "$report/claims.md" 2> /dev/null)
-badverdict=$(grep '^| [^-c]' "$report/claims.md" 2> /dev/null | grep -vcE '\*\*(reproduced|refuted|inconclusive)')
+claimRows() { awk '/^## The probe runs/ { exit } /^\| [^-c]/' "$report/claims.md" 2> /dev/null; }
+claims=$(claimRows | wc -l)
+badverdict=$(claimRows | grep -vcE '\*\*(reproduced|refuted|inconclusive)')
+probes=$(awk '/^## The probe runs/ { on = 1; next } on && /^\| fric/ && !/^\| friction \|/' "$report/claims.md" | wc -l)
+check "claims.md lists every probe run of the grid with its linear-response check ($probes rows, 8 probe runs)" '[ "$probes" -eq 8 ]'
 check "claims.md holds >= 12 claims, each with a verdict ($claims rows, $badverdict without)" \
     '[ "${claims:-0}" -ge 12 ] && [ "$badverdict" -eq 0 ]'
 check "the page shows the claims before the figures" \

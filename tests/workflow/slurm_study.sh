@@ -51,7 +51,8 @@ n=$(echo $ids | wc -w)
 check "every sbatch job COMPLETED ($completed of $n)" [ "$completed" -eq "$n" ]
 check "every sbatch job carries a --time and --mem from the rules' resources ($limits of $n)" [ "$limits" -eq "$n" ]
 # Without grouping, each job is its own sbatch with the rule's runtime and mem_mb: rerun two runs so.
-rm -f "$work/results/shear/frictional/phi0.6623/r1e-2/F0_s1.h5" "$work/results/emulsion/anneal_ladder_s1.h5"
+# (a probe run: deleting an unperturbed run would rerun its probe twins too, which take its pressure)
+rm -f "$work/results/shear/frictional/phi0.6623/r1e-2/F0.03_s1.h5" "$work/results/emulsion/anneal_ladder_s1.h5"
 timeout 300 snakemake --profile workflow/profiles/slurm --configfile data/studies/ci.yaml \
     --config "results=$work/results" "build=$build" group_below_minutes=-1 > "$work/single.log" 2>&1
 check "two deleted runs rerun as single sbatch jobs (exit code 0; log $work/single.log)" [ $? -eq 0 ]
@@ -62,7 +63,12 @@ check "their sbatch limits are the rules' requests (requested: $requests; SLURM:
 
 table=$work/results/report/table.tsv
 rows=$(($(wc -l < "$table" 2> /dev/null || echo 1) - 1))
-nonfinite=$(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/)' "$table" 2> /dev/null | wc -l)
-check "the report's table holds $rows finite fitted numbers" '[ "$rows" -ge 80 ] && [ "$nonfinite" -eq 0 ]'
+# NaN only where the source says why (flow_curves' not_measured_because on the fit's group)
+nonfinite=0
+while IFS=$'\t' read -r quantity friction phi rate species value error unit source; do
+    object=${source#*:}
+    h5dump -A -g "${object%/*}" "${source%%:*}" 2> /dev/null | grep -q not_measured_because || nonfinite=$((nonfinite + 1))
+done < <(awk -F'\t' 'NR > 1 && ($6 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ || $7 !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/)' "$table" 2> /dev/null)
+check "the report's table holds $rows fitted numbers, finite or saying why not ($nonfinite not)" '[ "$rows" -ge 80 ] && [ "$nonfinite" -eq 0 ]'
 check "16 figures drawn" [ "$(ls "$work"/results/report/*.png 2> /dev/null | wc -l)" -eq 16 ]
 finish

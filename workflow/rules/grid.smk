@@ -77,6 +77,18 @@ PREP_FRICTION = str(G.get("prepare_friction", "contact"))
 N_EMU = int(EMU.get("particles") or 200)
 COUNT = f"--particles.count {N_GRID}"
 P_REF = G["reference_pressure"]
+# The start-up transient every grid run discards (shear_md measure.discard-strain): the paper
+# averages in the steady state only. Each rate's strain must leave a measured part after it.
+DISCARD = float(G.get("discard_strain", 0))
+for r in RATE:
+    if strain_of(G, r) <= DISCARD:
+        raise ValueError(f"study config: grid.strain for rate {r} is {strain_of(G, r)}, not above grid.discard_strain = {DISCARD}")
+
+
+def charge_seed(seed, force):
+    """Each probe force its own charges (independent runs, not one run seen twice): the seed's
+    block of 100, offset by the force's place in grid.force."""
+    return 100 * int(seed) + FORCE.index(force)
 
 localrules: flow_curves, compare, report
 
@@ -106,22 +118,29 @@ rule prepare:
     shell: "{RUN_POINT} {output} - 0 -- {params.exe} --scene {params.scene} {params.particles} "
            "--packing.seed {wildcards.seed} --prepare.friction {params.prep_friction} --run.stages prepare > {log} 2>&1"
 
+def unperturbed(w):
+    """A probe run's unperturbed twin (F0, same rate and seed): its sheared pressure scales the force."""
+    return [] if float(w.force) == 0 else [f"{R}/shear/{w.friction}/phi{w.phi}/r{w.rate}/F0_s{w.seed}.h5"]
+
 rule shear:
-    # F0: the unperturbed run; F = x: the permanent probe force x P d_L^2 (Einstein route)
-    input: prep=rules.prepare.output
+    # F0: the unperturbed run; F = x: the permanent probe force x P_shear d_L^2 (Einstein route),
+    # P_shear the pressure of F0 (study_report checks D_z(f)/D_z(0) for linear response)
+    input: prep=rules.prepare.output, unperturbed=unperturbed
     output: f"{R}/shear/{{friction}}/phi{{phi}}/r{{rate}}/F{{force}}_s{{seed}}.h5"
     log: f"{R}/logs/shear/{{friction}}_phi{{phi}}_r{{rate}}_F{{force}}_s{{seed}}.log"
     params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
             strain=lambda w: strain_of(G, w.rate), samples=G["samples"],
-            inertial=lambda w: inertial(w.rate),
-            probe=lambda w: "" if float(w.force) == 0 else f"--measure.probe-force Pd2:{w.force}"
+            inertial=lambda w: inertial(w.rate), discard=DISCARD,
+            sheared=lambda w, input: f"--sheared {input.unperturbed}" if input.unperturbed else "",
+            probe=lambda w: "" if float(w.force) == 0 else
+                f"--measure.probe-force Pd2:{w.force} --measure.charge-seed {charge_seed(w.seed, w.force)}"
     threads: 1
     resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID),
                mem_mb=memory(N_GRID)
     group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID))
-    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+    shell: "{RUN_POINT} {params.sheared} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
            "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
-           "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.discard-strain {params.discard} "
            "{params.probe} > {log} 2>&1"
 
 def scan_replica_strain(rate):

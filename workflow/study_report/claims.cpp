@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// The paper's claims against the study's numbers (physics.md §1.4 lists them with the runs they
-/// come from). Every verdict is a two-sided test at 95% confidence (|z| ≤ 1.96), and a number too
-/// noisy to decide (relative error above 50%, or fewer than three resolved rates for a slope)
-/// makes the row inconclusive rather than "compatible".
+/// come from). Every verdict is a test at 95% confidence against Student's t with 7 degrees of
+/// freedom: shear_md's D_z and χ_z errors come from at most 8 time blocks. A number too noisy to
+/// decide (relative error above 50%, or fewer than three resolved rates for a slope) makes the row
+/// inconclusive rather than "compatible"; so does a mobility without a probe run in linear
+/// response. Holm's correction over every tested row gives the adjusted verdicts.
 #include "claims.hpp"
 
 #include "core/types.hpp"
@@ -21,8 +23,18 @@ namespace study {
 
 namespace {
 
-constexpr double kZ95 = 1.96;          ///< two-sided 95%
 constexpr double kResolved = 0.5;      ///< largest relative error of a number that counts
+constexpr double kAlpha = 0.05;        ///< every test's level
+constexpr double kDegreesOfFreedom = 7.0; ///< 8 time blocks, the most shear_md's errors come from
+
+/// Two-sided and one-sided 95% critical values of t with 7 degrees of freedom (2.36 and 1.89).
+const double kT95 = gsl_cdf_tdist_Pinv(1.0 - kAlpha / 2.0, kDegreesOfFreedom);
+const double kT95OneSided = gsl_cdf_tdist_Pinv(1.0 - kAlpha, kDegreesOfFreedom);
+
+double twoSidedP(double t) { return 2.0 * gsl_cdf_tdist_Q(std::abs(t), kDegreesOfFreedom); }
+double oneSidedP(double t) { return gsl_cdf_tdist_Q(t, kDegreesOfFreedom); }
+
+std::string tLimit() { return "|t| ≤ " + std::to_string(kT95).substr(0, 4) + ", 7 dof"; }
 
 std::string number(double x, int digits = 3)
 {
@@ -95,18 +107,19 @@ Slope logSlope(const StudyData& study, const std::string& friction, const std::s
     return fitSlope(x, y, sigma);
 }
 
-std::string zText(double z) { return "z = " + number(z, 2); }
+std::string tText(double t) { return "t = " + number(t, 2); }
 
 /// The verdict of "x equals target": reproduced, refuted, or inconclusive when x is not resolved.
-std::string compare(const Measured& x, double target, bool isResolved, std::string& statistic)
+std::string compare(const Measured& x, double target, bool isResolved, std::string& statistic, double& p)
 {
     if (!isResolved) {
         statistic = "relative error above " + number(100 * kResolved) + "%: not resolved";
         return "inconclusive";
     }
-    const double z = (x.value - target) / x.error;
-    statistic = zText(z) + " against " + number(target) + " (two-sided, 95%: |z| ≤ 1.96)";
-    return std::abs(z) <= kZ95 ? "reproduced" : "refuted";
+    const double t = (x.value - target) / x.error;
+    p = twoSidedP(t);
+    statistic = tText(t) + " against " + number(target) + " (two-sided, 95%: " + tLimit() + ")";
+    return std::abs(t) <= kT95 ? "reproduced" : "refuted";
 }
 
 const GridPoint* findPoint(const StudyData& s, const std::string& friction, const std::string& phi, bool fastest)
@@ -131,7 +144,7 @@ std::vector<std::string> phisOf(const StudyData& s, const std::string& friction)
 
 Claim missing(const std::string& claim, const std::string& paper, const std::string& what)
 {
-    return {claim, paper, "—", what, "inconclusive", "not in this study"};
+    return {claim, paper, "—", what, "inconclusive", "not in this study", NAN, ""};
 }
 
 /// "r = …: value ± error" at every rate of one (friction, φ).
@@ -161,6 +174,28 @@ std::string runLengthNeeded(const StudyData& s, const std::string& friction, con
            "x the run length, error ∝ t^-1/2)";
 }
 
+/// The probe runs of one grid point that failed the linear-response check, as "f = 0.01: D_z(f)/D_z(0)
+/// = 16 ± 2 (non-linear)"; "" when every one passed.
+std::string probesNotUsed(const GridPoint& p)
+{
+    std::string out;
+    for (const ProbeRun& q : p.probes)
+        if (q.status != "linear")
+            out += (out.empty() ? "" : ", ") + std::string("f = ") + q.force + ": D_z(f)/D_z(0) = " + withError(q.diffusionRatio) + " (" +
+                   q.status + ")";
+    return out;
+}
+
+/// The grid points of one (friction, φ) whose probes all failed the linear-response check.
+std::string nonLinearRates(const StudyData& s, const std::string& friction, const std::string& phi)
+{
+    std::string out;
+    for (const GridPoint& p : s.grid)
+        if (p.friction == friction && p.phi == phi && p.linearProbes == 0 && !p.probes.empty())
+            out += (out.empty() ? "" : "; ") + std::string("r = ") + p.rate + ": " + probesNotUsed(p);
+    return out.empty() ? "" : "; no probe run in linear response at " + out;
+}
+
 /// T_eff independent of γ̇: the slope of ln T_eff against ln γ̇ is 0.
 void rateIndependence(const StudyData& s, std::vector<Claim>& out)
 {
@@ -174,20 +209,21 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
             any = true;
             std::string rates;
             const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return p.effective; }, rates);
-            Claim c{claim, paper, "", friction + " φ = " + phi + (rates.empty() ? "" : " (" + rates + ")"), "", ""};
+            Claim c{claim, paper, "", friction + " φ = " + phi + (rates.empty() ? "" : " (" + rates + ")"), "", "", NAN, ""};
             if (slope.points < 3) {
                 c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates: " + valuesByRate(s, friction, phi, &GridPoint::effective) +
                          runLengthNeeded(s, friction, phi);
                 c.verdict = "inconclusive";
-                c.statistic = "a slope needs T_eff with relative error below 50% at 3 rates or more";
+                c.statistic = "a slope needs T_eff with relative error below 50% at 3 rates or more" + nonLinearRates(s, friction, phi);
             } else {
                 c.ours = "d ln T_eff / d ln γ̇ = " + withError(slope.value, slope.error);
-                const double z = slope.value / slope.error;
+                const double t = slope.value / slope.error;
+                c.pValue = twoSidedP(t);
                 c.statistic = "weighted fit over " + std::to_string(slope.points) + " rates, χ²/dof = " +
-                              number(slope.reducedChi2, 2) + "; " + zText(z) + " against 0";
+                              number(slope.reducedChi2, 2) + "; " + tText(t) + " against 0 (" + tLimit() + ")";
                 // A slope of ±0.5 must be excluded for "independent" to mean anything.
-                if (std::abs(z) > kZ95) c.verdict = "refuted";
-                else if (slope.error * kZ95 < 0.5) c.verdict = "reproduced";
+                if (std::abs(t) > kT95) c.verdict = "refuted";
+                else if (slope.error * kT95 < 0.5) c.verdict = "reproduced";
                 else {
                     c.verdict = "inconclusive";
                     c.statistic += "; the 95% interval does not exclude a slope of ±0.5";
@@ -216,23 +252,25 @@ void zerothLaw(const StudyData& s, std::vector<Claim>& out)
         points += (points.empty() ? "" : "; ") + pointName(p);
     }
     Claim c{"\"the zeroth law\": T_eff of the large particles equals that of the small", "T_eff,l/T_eff,s = 0.96 (0.1028/0.1068 N·d_1)",
-            "", points.empty() ? "no point with both species resolved" : points, "", ""};
+            "", points.empty() ? "no point with both species resolved" : points, "", "", NAN, ""};
     if (k == 0) {
         c.ours = "—";
         c.verdict = "inconclusive";
-        c.statistic = "no grid point has both species' T_eff with relative error below 50%";
+        c.statistic = "no grid point has both species' T_eff resolved (relative error below 50%, from probe runs in linear response)";
     } else {
         c.ours = "T_eff,l/T_eff,s = " + withError(sumRatio / sumW, 1.0 / std::sqrt(sumW)) + " (weighted over " + std::to_string(k) + " points)";
-        const double p = gsl_cdf_chisq_Q(chi2, k);
-        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points, p = " + number(p, 2);
-        c.verdict = p >= 0.05 ? "reproduced" : "refuted";
+        c.pValue = gsl_cdf_chisq_Q(chi2, k);
+        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points (probe runs in linear "
+                      "response only), p = " + number(c.pValue, 2);
+        c.verdict = c.pValue >= kAlpha ? "reproduced" : "refuted";
     }
     out.push_back(c);
 }
 
 /// A species ratio at the grid point nearest the paper's.
 void speciesRatio(const StudyData& s, std::vector<Claim>& out, const std::string& claim, const std::string& paper, double target,
-                  const std::string& friction, const std::string& phi, bool fastest, Measured GridPoint::*small, Measured GridPoint::*large)
+                  const std::string& friction, const std::string& phi, bool fastest, Measured GridPoint::*small, Measured GridPoint::*large,
+                  bool fromProbes)
 {
     const GridPoint* p = findPoint(s, friction, phi, fastest);
     if (!p) {
@@ -249,8 +287,14 @@ void speciesRatio(const StudyData& s, std::vector<Claim>& out, const std::string
         return;
     }
     const Measured r = ratio(p->*small, p->*large);
-    Claim c{claim, paper, withError(r), pointName(*p) + (p->phi == phi ? "" : " (the paper's φ = " + phi + " is not in the grid)"), "", ""};
-    c.verdict = compare(r, target, resolved(p->*small) && resolved(p->*large), c.statistic);
+    Claim c{claim, paper, withError(r), pointName(*p) + (p->phi == phi ? "" : " (the paper's φ = " + phi + " is not in the grid)"), "", "", NAN, ""};
+    if (fromProbes && !p->probes.empty() && p->linearProbes == 0) {
+        c.ours = "—";
+        c.verdict = "inconclusive";
+        c.statistic = "no probe run in linear response: " + probesNotUsed(*p) + " (tolerance " + number(kLinearTolerance) + ")";
+    } else {
+        c.verdict = compare(r, target, resolved(p->*small) && resolved(p->*large), c.statistic, c.pValue);
+    }
     out.push_back(c);
 }
 
@@ -276,48 +320,175 @@ void reducedDiffusion(const StudyData& s, std::vector<Claim>& out)
     }
     const double scale = slowest->shearRate.value * slowest->largeDiameter * slowest->largeDiameter;
     const Measured d{slowest->diffusionLarge.value / scale, slowest->diffusionLarge.error / scale, "1", ""};
-    Claim c{claim, paper, withError(d) + " at the slowest rate (all rates: " + all + ")", pointName(*slowest), "", ""};
-    c.verdict = compare(d, 0.046, resolved(slowest->diffusionLarge), c.statistic);
+    Claim c{claim, paper, withError(d) + " at the slowest rate (all rates: " + all + ")", pointName(*slowest), "", "", NAN, ""};
+    c.verdict = compare(d, 0.046, resolved(slowest->diffusionLarge), c.statistic, c.pValue);
     c.statistic += "; d = d_L. Read with d = the radius, ours would be 4x larger; the ratio does not depend on the "
                    "time unit (D and γ̇ share it), so the rate reading I = 10 r changes only which γ̇ is compared";
     out.push_back(c);
 }
 
-/// Exponents from flow_curves' fits against a target (T_K, η/T_K^½).
-void exponents(const StudyData& s, std::vector<Claim>& out)
+/// The grid points of one (friction, φ), slowest first.
+std::vector<const GridPoint*> byRate(const StudyData& s, const std::string& friction, const std::string& phi)
 {
-    for (const FlowFit& f : s.flows) {
-        if (f.friction == "frictional") {
-            Claim c{"T_K ∝ γ̇^1.26 \"at high shear rates\" with friction", "1.26", withError(f.kineticExponent),
-                    "flow_curves, frictional φ = " + f.phi + " (every rate of the grid)", "", ""};
-            c.verdict = compare(f.kineticExponent, 1.26, std::isfinite(f.kineticExponent.error) && f.kineticExponent.error < 0.5, c.statistic);
-            out.push_back(c);
-        }
-        if (std::stod(f.phi) >= 0.6428) {
-            // the paper gives a range for jammed states: within it at 95% counts as reproduced
-            Claim c{"T_K exponent 0.61-1.01 in jammed states", "0.61-1.01", withError(f.kineticExponent),
-                    "flow_curves, " + f.friction + " φ = " + f.phi, "", ""};
-            const Measured& e = f.kineticExponent;
-            if (!(std::isfinite(e.error) && e.error < 0.5)) {
+    std::vector<const GridPoint*> out;
+    for (const GridPoint& p : s.grid)
+        if (p.friction == friction && p.phi == phi) out.push_back(&p);
+    std::sort(out.begin(), out.end(), [](const GridPoint* a, const GridPoint* b) { return a->shearRate.value < b->shearRate.value; });
+    return out;
+}
+
+/// d ln y / d ln γ̇ over some grid points: a weighted fit through three or more, the chord
+/// through two (its error from theirs). NaN when a point is not resolved.
+Slope localSlope(const std::vector<const GridPoint*>& points, Measured GridPoint::*quantity)
+{
+    std::vector<double> x, y, sigma;
+    for (const GridPoint* p : points) {
+        const Measured& m = p->*quantity;
+        if (!resolved(m)) return {};
+        x.push_back(std::log(p->shearRate.value));
+        y.push_back(std::log(m.value));
+        sigma.push_back(m.error / m.value);
+    }
+    if (x.size() >= 3) return fitSlope(x, y, sigma);
+    Slope chord;
+    if (x.size() != 2) return chord;
+    chord.points = 2;
+    chord.value = (y[1] - y[0]) / (x[1] - x[0]);
+    chord.error = std::hypot(sigma[0], sigma[1]) / (x[1] - x[0]);
+    return chord;
+}
+
+std::string ratesOf(const std::vector<const GridPoint*>& points)
+{
+    std::string out;
+    for (const GridPoint* p : points) out += (out.empty() ? "r = " : ", ") + p->rate;
+    return out;
+}
+
+/// The paper's T_K claims are made for its frictional figure, each in its own regime: 1.26 "at high
+/// shear rates", where T_K no longer depends on φ; 0.61-1.01 "where the jammed states are", the low
+/// rates. Each is fitted over the rates of its regime only: a fit across a crossover measures neither.
+void kineticExponents(const StudyData& s, std::vector<Claim>& out)
+{
+    const std::vector<std::string> phis = phisOf(s, "frictional");
+    if (phis.empty()) {
+        out.push_back(missing("T_K exponents with friction", "1.26 at high rates; 0.61-1.01 in jammed states", "no frictional run"));
+        return;
+    }
+    const std::string damping = "; T_K depends on the damping (normal-only viscous here; the paper gives none), whose "
+                                "influence on this exponent is not measured";
+    // Is the top of the grid in the density-independent regime? T_K/(m (γ̇ d_L)²) at the fastest
+    // rate across the frictional φ.
+    double lowest = INFINITY, highest = 0.0;
+    for (const std::string& phi : phis) {
+        const auto points = byRate(s, "frictional", phi);
+        if (points.empty() || !resolved(points.back()->kineticAll)) continue;
+        const GridPoint& top = *points.back();
+        const double scaled = top.kineticAll.value / std::pow(top.shearRate.value * top.largeDiameter, 2);
+        lowest = std::min(lowest, scaled);
+        highest = std::max(highest, scaled);
+    }
+    const double spread = highest / lowest;
+    for (const std::string& phi : phis) {
+        const auto points = byRate(s, "frictional", phi);
+        if (points.size() < 3) continue;
+        const std::vector<const GridPoint*> top(points.end() - 2, points.end()), low(points.begin(), points.end() - 1);
+        {
+            const Slope e = localSlope(top, &GridPoint::kineticAll);
+            Claim c{"T_K ∝ γ̇^1.26 \"at high shear rates\" with friction", "1.26 (where T_K no longer depends on φ)",
+                    std::isfinite(e.value) ? withError(e.value, e.error) : "—",
+                    "frictional φ = " + phi + " (the two fastest rates, " + ratesOf(top) + ")", "", "", NAN, ""};
+            if (!(spread <= 2.0)) {
                 c.verdict = "inconclusive";
-                c.statistic = "exponent error above 0.5";
+                c.statistic = "the grid does not reach the high-rate regime: at its fastest rate T_K/(γ̇ d_L)² still varies " +
+                              number(spread, 2) + "x across the frictional φ (at most 2x allowed)" + damping;
             } else {
-                const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
-                c.statistic = "distance below 0.61: " + number(below, 2) + " σ, above 1.01: " + number(above, 2) + " σ (95%: 1.96 σ)";
-                c.verdict = below > kZ95 || above > kZ95 ? "refuted" : "reproduced";
+                c.verdict = compare({e.value, e.error, "1", ""}, 1.26, std::isfinite(e.error) && e.error < 0.5, c.statistic, c.pValue);
+                c.statistic += damping;
             }
             out.push_back(c);
         }
-        if (f.friction == "frictionless") {
-            Claim c{"the exponent of η/T_K^½ against γ̇ tends to −1 as φ grows (frictionless)", "→ −1.0",
-                    withError(f.viscosityExponent), "flow_curves, frictionless φ = " + f.phi, "", ""};
-            c.verdict = compare(f.viscosityExponent, -1.0, std::isfinite(f.viscosityExponent.error) && f.viscosityExponent.error < 0.5,
-                                c.statistic);
-            if (std::stod(f.phi) < 0.7) c.statistic += " (the claim is for the densest states; this φ shows the trend)";
+        {
+            const Slope e = localSlope(low, &GridPoint::kineticAll);
+            Claim c{"T_K exponent 0.61-1.01 in the jammed states, with friction", "0.61-1.01 (density dependent)",
+                    std::isfinite(e.value) ? withError(e.value, e.error) : "—",
+                    "frictional φ = " + phi + " (all but the fastest rate, " + ratesOf(low) + ")", "", "", NAN, ""};
+            if (!(std::isfinite(e.error) && e.error < 0.5)) {
+                c.verdict = "inconclusive";
+                c.statistic = "exponent not resolved (error above 0.5)";
+            } else {
+                const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
+                c.pValue = std::min(1.0, 2.0 * oneSidedP(std::max(below, above)));
+                c.statistic = "distance below 0.61: " + number(below, 2) + " σ, above 1.01: " + number(above, 2) + " σ (95%: " +
+                              number(kT95, 3) + " σ, 7 dof)" + damping;
+                c.verdict = below > kT95 || above > kT95 ? "refuted" : "reproduced";
+            }
             out.push_back(c);
         }
     }
-    if (s.flows.empty()) out.push_back(missing("T_K and η/T_K^½ exponents", "1.26; 0.61-1.01; → −1", "no flow-curve fit"));
+}
+
+/// "η/T_K^½ ∝ γ̇^−α, shear-thinning growing with φ": a trend across the frictionless states,
+/// tested as one, not point by point: the densest state's exponent below the loosest's, and no step
+/// from one φ to the next that rises significantly. (A straight line in φ would misfit a trend
+/// that saturates.)
+void viscosityTrend(const StudyData& s, std::vector<Claim>& out)
+{
+    const std::string claim = "the exponent of η/T_K^½ against γ̇ falls toward −1 as φ grows (frictionless: shear-thinning with jamming)";
+    std::vector<const FlowFit*> fits;
+    std::string sequence;
+    for (const FlowFit& f : s.flows) {
+        if (f.friction != "frictionless") continue;
+        const Measured& e = f.viscosityExponent;
+        sequence += (sequence.empty() ? "" : ", ") + std::string("φ = ") + f.phi + ": " + withError(e);
+        if (std::isfinite(e.value) && std::isfinite(e.error) && e.error > 0.0 && e.error < 0.5) fits.push_back(&f);
+    }
+    if (fits.size() < 3) {
+        out.push_back(missing(claim, "a trend toward −1", "the exponent resolved at 3 frictionless φ or more"));
+        return;
+    }
+    std::sort(fits.begin(), fits.end(), [](const FlowFit* a, const FlowFit* b) { return std::stod(a->phi) < std::stod(b->phi); });
+    const auto step = [](const FlowFit& from, const FlowFit& to) {
+        return (to.viscosityExponent.value - from.viscosityExponent.value) / std::hypot(to.viscosityExponent.error, from.viscosityExponent.error);
+    };
+    int rises = 0;
+    for (std::size_t k = 1; k < fits.size(); ++k) rises += step(*fits[k - 1], *fits[k]) > kT95OneSided;
+    const double t = step(*fits.front(), *fits.back());
+    Claim c{claim, "a trend toward −1 with φ (the paper: \"the trend is correct\")", sequence,
+            "flow_curves, frictionless φ = " + fits.front()->phi + " to " + fits.back()->phi + ", every rate of the grid", "", "", NAN, ""};
+    c.pValue = oneSidedP(t); // refuted if the densest exponent lies significantly above the loosest
+    c.statistic = tText(t) + " of the change from the loosest to the densest φ (one-sided, 7 dof: falls if below −" +
+                  number(kT95OneSided, 3) + ", rises if above); " + std::to_string(rises) + " of " + std::to_string(fits.size() - 1) +
+                  " steps between neighbouring φ rise significantly";
+    c.verdict = t > kT95OneSided ? "refuted" : (t < -kT95OneSided && rises == 0 ? "reproduced" : "inconclusive");
+    out.push_back(c);
+}
+
+/// A plateau of σ_xy at the slow end of the flow curve, the paper's own sign of a yield stress:
+/// d ln σ_xy / d ln γ̇ over the three slowest rates below kPlateauSlope (plateau) or above it.
+constexpr double kPlateauSlope = 0.25;
+
+struct Plateau {
+    Slope slope;
+    std::string verdict; ///< "plateau", "no plateau" or "" (undecided)
+    std::string text;
+};
+
+Plateau stressPlateau(const StudyData& s, const std::string& friction, const std::string& phi)
+{
+    Plateau out;
+    auto points = byRate(s, friction, phi);
+    if (points.size() > 3) points.resize(3);
+    out.slope = localSlope(points, &GridPoint::stress);
+    if (!std::isfinite(out.slope.error)) {
+        out.text = "σ_xy not resolved at the three slowest rates";
+        return out;
+    }
+    const double upper = out.slope.value + kT95OneSided * out.slope.error, lower = out.slope.value - kT95OneSided * out.slope.error;
+    out.verdict = upper < kPlateauSlope ? "plateau" : (lower > kPlateauSlope ? "no plateau" : "");
+    out.text = "d ln σ_xy / d ln γ̇ = " + withError(out.slope.value, out.slope.error) + " over " + ratesOf(points) +
+               " (a plateau if its one-sided 95% bound, 7 dof, stays below " + number(kPlateauSlope) + ")";
+    return out;
 }
 
 /// Yield stress: none at frictionless 0.6428; Herschel–Bulkley above jamming.
@@ -327,38 +498,52 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
     for (const FlowFit& f : s.flows) {
         const Measured& y = f.yieldStress;
         const bool ok = std::isfinite(y.value) && std::isfinite(y.error) && y.error > 0.0;
+        const Plateau plateau = stressPlateau(s, f.friction, f.phi);
         if (f.friction == "frictionless" && f.phi == "0.6428") {
             seen = true;
-            Claim c{"frictionless φ = 0.6428 is \"not jammed under shear\": no yield stress", "σ_0 = 0 (σ_xy → 0 after the shear stops)",
-                    "σ_0 = " + withError(y), "flow_curves, frictionless φ = 0.6428", "", ""};
-            if (!ok) {
+            // The paper's evidence is the flow curve without a plateau and σ_xy relaxing to 0 after
+            // the shear stops. We test the first; the second needs a relaxation run.
+            Claim c{"frictionless φ = 0.6428 is \"not jammed under shear\": no yield stress",
+                    "no plateau of σ_xy; σ_xy → 0 after the shear stops",
+                    plateau.text + (ok ? "; Herschel-Bulkley σ_0 = " + withError(y) : ""), "frictionless φ = 0.6428, the three slowest rates",
+                    "", "", NAN, ""};
+            if (plateau.verdict.empty()) {
                 c.verdict = "inconclusive";
-                c.statistic = "no finite Herschel-Bulkley fit";
+                c.statistic = "the slope's 95% interval contains " + number(kPlateauSlope) + ": neither a plateau nor its absence";
             } else {
-                const double z = y.value / y.error;
-                c.statistic = zText(z) + " of σ_0 against 0 (the Herschel-Bulkley intercept; the relaxation after the shear "
-                                         "stops is not run)";
-                c.verdict = std::abs(z) <= kZ95 ? "reproduced" : "refuted";
+                c.pValue = oneSidedP((kPlateauSlope - plateau.slope.value) / plateau.slope.error);
+                c.verdict = plateau.verdict == "no plateau" ? "reproduced" : "refuted";
+                c.statistic = "the flow curve's slow end: " + plateau.verdict;
             }
+            c.statistic += "; the relaxation after the shear stops is not run";
             out.push_back(c);
         }
         if (std::stod(f.phi) >= 0.6623) {
-            Claim c{"Herschel-Bulkley σ_xy = σ_0 + A γ̇^n above jamming", "a yield stress σ_0 > 0 (the paper gives no numbers)",
-                    "σ_0 = " + withError(y) + ", A = " + withError(f.consistency) + ", n = " + withError(f.exponent),
-                    "flow_curves, " + f.friction + " φ = " + f.phi, "", ""};
-            if (!ok) {
-                c.ours = "no fit; σ_xy: " + valuesByRate(s, f.friction, f.phi, &GridPoint::stress);
-                c.verdict = "inconclusive";
-                c.statistic = "the fit did not converge: σ_xy flatter than any power, σ_0 and A γ̇^n cannot be told apart "
-                              "(flow_curves: not_measured_because)";
+            Claim c{"Herschel-Bulkley σ_xy = σ_0 + A γ̇^n above jamming", "a yield stress σ_0 > 0, seen as a plateau of σ_xy",
+                    ok ? "σ_0 = " + withError(y) + ", A = " + withError(f.consistency) + ", n = " + withError(f.exponent)
+                       : "no Herschel-Bulkley fit; " + plateau.text,
+                    "flow_curves, " + f.friction + " φ = " + f.phi, "", "", NAN, ""};
+            if (ok) {
+                const double t = y.value / y.error;
+                c.pValue = gsl_cdf_tdist_P(t, kDegreesOfFreedom); // refuted if σ_0 is significantly below 0
+                c.statistic = tText(t) + " of σ_0 against 0 (one-sided at 95%: t > " + number(kT95OneSided, 3) + ", 7 dof)";
+                c.verdict = t > kT95OneSided ? "reproduced" : (t < -kT95OneSided ? "refuted" : "inconclusive");
             } else {
-                c.statistic = zText(y.value / y.error) + " of σ_0 against 0 (one-sided at 95%: z > 1.64)";
-                c.verdict = y.value / y.error > 1.64 ? "reproduced" : (y.value / y.error < -kZ95 ? "refuted" : "inconclusive");
+                // The paper's own criterion where the fit cannot separate σ_0 from A γ̇^n.
+                c.statistic = "the fit did not converge (σ_xy flatter than any power); the paper's criterion instead: ";
+                if (plateau.verdict.empty()) {
+                    c.verdict = "inconclusive";
+                    c.statistic += "neither a plateau nor its absence";
+                } else {
+                    c.pValue = oneSidedP((plateau.slope.value - kPlateauSlope) / plateau.slope.error); // refuted: no plateau
+                    c.verdict = plateau.verdict == "plateau" ? "reproduced" : "refuted";
+                    c.statistic += plateau.verdict;
+                }
             }
             out.push_back(c);
         }
     }
-    if (!seen) out.push_back(missing("frictionless φ = 0.6428 has no yield stress", "σ_0 = 0", "no frictionless φ = 0.6428 fit"));
+    if (!seen) out.push_back(missing("frictionless φ = 0.6428 has no yield stress", "no plateau of σ_xy", "no frictionless φ = 0.6428 fit"));
 }
 
 /// Frictional 0.6318 shear-jams: under shear P does not scale as Bagnold's γ̇² (a fluid) but
@@ -377,11 +562,12 @@ void shearJamming(const StudyData& s, std::vector<Claim>& out)
     Claim c{claim, "jammed under shear (a yield stress, P finite as γ̇ → 0)",
             "d ln P / d ln γ̇ = " + withError(slope.value, slope.error) +
                 (fluid.points >= 3 ? " (frictionless φ = 0.6318: " + withError(fluid.value, fluid.error) + ")" : ""),
-            "frictional φ = 0.6318 (" + rates + ")", "", ""};
-    const double z = (slope.value - 1.0) / slope.error;
-    c.statistic = "a fluid follows Bagnold, P ∝ γ̇² (slope 2); jammed, P stays finite (slope 0). " + zText(z) +
-                  " against 1, one-sided: jammed if below −1.64, fluid if above 1.64";
-    c.verdict = z < -1.64 ? "reproduced" : (z > 1.64 ? "refuted" : "inconclusive");
+            "frictional φ = 0.6318 (" + rates + ")", "", "", NAN, ""};
+    const double t = (slope.value - 1.0) / slope.error;
+    c.pValue = oneSidedP(t); // refuted (a fluid) if the slope is significantly above 1
+    c.statistic = "a fluid follows Bagnold, P ∝ γ̇² (slope 2); jammed, P stays finite (slope 0). " + tText(t) +
+                  " against 1, one-sided (7 dof): jammed if below −" + number(kT95OneSided, 3) + ", fluid if above";
+    c.verdict = t < -kT95OneSided ? "reproduced" : (t > kT95OneSided ? "refuted" : "inconclusive");
     out.push_back(c);
 }
 
@@ -394,15 +580,16 @@ void isfAgreement(const StudyData& s, std::vector<Claim>& out)
     }
     for (const IsfRun& r : s.isf) {
         Claim c{claim, "T_eff(ISF) = T_eff(Einstein)", "ISF " + withError(r.isfTemperature) + ", Einstein " + withError(r.einsteinTemperature),
-                r.friction + " φ = " + r.phi + ", r = " + r.rate, "", ""};
+                r.friction + " φ = " + r.phi + ", r = " + r.rate, "", "", NAN, ""};
         if (!resolved(r.isfTemperature) || !resolved(r.einsteinTemperature)) {
             c.verdict = "inconclusive";
             c.statistic = "one of the two not resolved (relative error above 50% or not positive)";
         } else {
-            const double z = (r.isfTemperature.value - r.einsteinTemperature.value) /
+            const double t = (r.isfTemperature.value - r.einsteinTemperature.value) /
                              std::hypot(r.isfTemperature.error, r.einsteinTemperature.error);
-            c.statistic = zText(z) + " of the difference (two-sided, 95%)";
-            c.verdict = std::abs(z) <= kZ95 ? "reproduced" : "refuted";
+            c.pValue = twoSidedP(t);
+            c.statistic = tText(t) + " of the difference (two-sided, 95%: " + tLimit() + ")";
+            c.verdict = std::abs(t) <= kT95 ? "reproduced" : "refuted";
         }
         out.push_back(c);
     }
@@ -418,7 +605,7 @@ void edwards(const StudyData& s, std::vector<Claim>& out)
     for (const Ergodicity& e : s.ergodicity) {
         Claim c{claim, "X_E/T_eff ≈ 1 (T* = 2.9e-5 J against T_eff = 2.8e-5 J)",
                 "X_E/T_eff = " + withError(e.ratio) + " (X_E = " + withError(e.compactivity) + ", T_eff = " + withError(e.effective) + ")",
-                "compare, emulsion r = " + e.rate, "", ""};
+                "compare, emulsion r = " + e.rate, "", "", NAN, ""};
         c.statistic = "compare's verdict: " + e.verdict + " at 95%";
         if (e.convergence != "converged") {
             // A verdict that changes with the annealing length belongs to the protocol, not to the measure.
@@ -435,17 +622,35 @@ void edwards(const StudyData& s, std::vector<Claim>& out)
 
 } // namespace
 
+void adjustForMultipleTests(std::vector<Claim>& claims)
+{
+    std::vector<Claim*> tested;
+    for (Claim& c : claims)
+        if (std::isfinite(c.pValue)) tested.push_back(&c);
+        else c.adjusted = c.verdict;
+    std::sort(tested.begin(), tested.end(), [](const Claim* a, const Claim* b) { return a->pValue < b->pValue; });
+    const std::size_t m = tested.size();
+    bool rejecting = true;
+    for (std::size_t k = 0; k < m; ++k) {
+        Claim& c = *tested[k];
+        rejecting = rejecting && c.pValue <= kAlpha / static_cast<double>(m - k);
+        if (c.verdict == "refuted") c.adjusted = rejecting ? "refuted" : "not refuted after Holm";
+        else c.adjusted = c.verdict;
+    }
+}
+
 std::vector<Claim> evaluateClaims(const StudyData& study)
 {
     std::vector<Claim> out;
     rateIndependence(study, out);
     zerothLaw(study, out);
     speciesRatio(study, out, "D_s/D_l ≈ 1.23", "1.233 (frictional φ = 0.7251, γ̇ = 1e-2)", 1.233, "frictional", "0.7251", true,
-                 &GridPoint::diffusionSmall, &GridPoint::diffusionLarge);
+                 &GridPoint::diffusionSmall, &GridPoint::diffusionLarge, false);
     speciesRatio(study, out, "χ_s/χ_l ≈ 1.27", "1.27 (frictionless φ = 0.6104, γ̇ = 5e-6)", 1.27, "frictionless", "0.6104", false,
-                 &GridPoint::mobilitySmall, &GridPoint::mobilityLarge);
+                 &GridPoint::mobilitySmall, &GridPoint::mobilityLarge, true);
     reducedDiffusion(study, out);
-    exponents(study, out);
+    kineticExponents(study, out);
+    viscosityTrend(study, out);
     yieldStress(study, out);
     shearJamming(study, out);
     isfAgreement(study, out);
@@ -457,23 +662,35 @@ std::vector<Claim> evaluateClaims(const StudyData& study)
     std::stable_sort(out.begin(), out.end(), [&](const Claim& a, const Claim& b) {
         return std::find(order.begin(), order.end(), a.claim) < std::find(order.begin(), order.end(), b.claim);
     });
+    adjustForMultipleTests(out);
     return out;
 }
 
-void writeClaimsMarkdown(const std::vector<Claim>& claims, const std::string& studyName, const std::string& path)
+void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& study, const std::string& studyName, const std::string& path)
 {
     std::ofstream md(path);
     if (!md) throw core::InputError("cannot write '" + path + "'");
-    std::map<std::string, int> count;
-    for (const Claim& c : claims) ++count[c.verdict.substr(0, c.verdict.find(' '))];
+    std::map<std::string, int> count, adjusted;
+    int tested = 0;
+    for (const Claim& c : claims) {
+        ++count[c.verdict.substr(0, c.verdict.find(' '))];
+        ++adjusted[c.adjusted];
+        if (std::isfinite(c.pValue)) ++tested;
+    }
     md << "# What the paper claims and what we find (study `" << studyName << "`)\n\n"
        << "Written by study_report from the study's result files. Errors are standard errors; every verdict is a test at "
-          "95% confidence, named in its row; a number with a relative error above 50% decides nothing (inconclusive). "
-          "Rates are the paper's r read as I = 10 r (physics.md §1.5a); dimensionless ratios and exponents do not depend "
-          "on that reading.\n\n"
+          "95% confidence, named in its row, against Student's t with 7 degrees of freedom (shear_md's D_z and χ_z errors "
+          "come from at most 8 time blocks); a number with a relative error above 50% decides nothing (inconclusive). "
+          "A probe run counts only in linear response: D_z under the probe within "
+       << static_cast<int>(100 * kLinearTolerance)
+       << "% of D_z without it (the same seed), known to better than that; the table below the claims lists every probe "
+          "run and its check. Rates are the paper's r read as I = 10 r (physics.md §1.5a); each row names the rates its "
+          "fit spans.\n\n"
        << "Verdicts: " << count["reproduced"] << " reproduced, " << count["refuted"] << " refuted, " << count["inconclusive"]
-       << " inconclusive.\n\n"
-       << "| claim | paper | ours | runs | verdict | statistic |\n|---|---|---|---|---|---|\n";
+       << " inconclusive. " << tested << " rows carry a test: at 95% each, about " << number(kAlpha * tested, 2)
+       << " false refutations are expected by chance if every claim were true. After Holm's correction over those " << tested
+       << " tests: " << adjusted["refuted"] << " refuted.\n\n"
+       << "| claim | paper | ours | runs | verdict | after Holm | statistic |\n|---|---|---|---|---|---|---|\n";
     // A '|' inside a cell (|z|) would end it.
     const auto cell = [](std::string text) {
         for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.replace(at, 1, "\\|");
@@ -481,7 +698,16 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const std::string& st
     };
     for (const Claim& c : claims)
         md << "| " << cell(c.claim) << " | " << cell(c.paper) << " | " << cell(c.ours) << " | " << cell(c.runs) << " | **"
-           << cell(c.verdict) << "** | " << cell(c.statistic) << " |\n";
+           << cell(c.verdict) << "** | " << cell(c.adjusted) << " | " << cell(c.statistic) << " |\n";
+    // Every probe run with its check: a run that fails it is kept here with the reason and enters no verdict.
+    md << "\n## The probe runs and their linear-response check\n\n"
+       << "I = 10 r is the nominal inertial number; I measured uses the sheared pressure of the unperturbed run.\n\n"
+       << "| friction | φ | r | I = 10 r | I measured | f [P d_L²] | seed | D_z(f)/D_z(0) | used |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const GridPoint& p : study.grid)
+        for (const ProbeRun& q : p.probes)
+            md << "| " << p.friction << " | " << p.phi << " | " << p.rate << " | " << number(10.0 * std::stod(p.rate), 2) << " | "
+               << withError(p.inertialNumber) << " | " << q.force << " | " << q.seed << " | " << withError(q.diffusionRatio) << " | "
+               << (q.status == "linear" ? std::string("yes") : "no: " + q.status) << " |\n";
 }
 
 } // namespace study

@@ -106,7 +106,25 @@ std::vector<Figure> drawFigures(const StudyData& s, const std::string& dir)
                     }
             return true;
         };
+        // A panel with no finite point (no probe run in linear response, say) says so instead of
+        // failing gnuplot on an empty plot.
+        auto anyFinite = [&](int column) {
+            for (const auto& [key, points] : byPhi)
+                if (key.first == friction)
+                    for (const GridPoint& p : points) {
+                        const double v = column == 2 ? p.diffusion.value : column == 4 ? p.mobility.value
+                                       : column == 6 ? p.effective.value : column == 8 ? std::min(p.kineticLarge.value, p.kineticSmall.value)
+                                       : column == 12 ? p.stress.value : scaledViscosity(p).first;
+                        if (std::isfinite(v)) return true;
+                    }
+            return false;
+        };
         auto plotPhis = [&](int column, const std::string& extra) {
+            if (!anyFinite(column)) {
+                g << "  set label 1 \"no point measured (claims.md: the probe runs' linear-response check)\" at graph 0.5, 0.5 center\n"
+                  << "  set xrange [1:10]; set yrange [0:1]; plot NaN notitle\n  unset label 1; set autoscale xy\n";
+                return;
+            }
             std::string sep = "  plot ";
             int style = 1;
             for (const auto& [key, points] : byPhi) {

@@ -52,9 +52,10 @@ int main(int argc, char** argv)
         const auto manifest = study::readManifest(manifestPath);
         if (!summaryPath.empty()) {
             const study::Summary summary(summaryPath);
-            const auto claims = study::evaluateClaims(study::gatherStudy(manifest, "", &summary));
+            const study::StudyData data = study::gatherStudy(manifest, "", &summary);
+            const auto claims = study::evaluateClaims(data);
             std::filesystem::create_directories(outDir);
-            study::writeClaimsMarkdown(claims, studyName, outDir + "/claims.md");
+            study::writeClaimsMarkdown(claims, data, studyName, outDir + "/claims.md");
             std::cout << "study_report: " << claims.size() << " claims from the summary " << summaryPath << "\n"
                       << "report: " << outDir << "/claims.md\n";
             return 0;
@@ -66,7 +67,7 @@ int main(int argc, char** argv)
         std::filesystem::create_directories(tmp);
         const auto figures = study::drawFigures(data, tmp);
         const auto claims = study::evaluateClaims(data);
-        study::writeClaimsMarkdown(claims, studyName, tmp + "/claims.md");
+        study::writeClaimsMarkdown(claims, data, studyName, tmp + "/claims.md");
         study::writeStudyPage(data, claims, figures, studyName, tmp, outDir);
         std::filesystem::remove_all(outDir);
         std::filesystem::rename(tmp, outDir);

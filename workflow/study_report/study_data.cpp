@@ -42,6 +42,14 @@ double jsonNumber(const std::string& json, const std::string& key, const std::st
     return match[1] == "null" ? NAN : std::stod(match[1]);
 }
 
+/// a/b with the first-order error of independent a and b.
+Measured ratioOf(const Measured& a, const Measured& b)
+{
+    Measured r{a.value / b.value, NAN, "1", "ratio of " + a.source + " over " + b.source};
+    r.error = std::abs(r.value) * std::hypot(a.error / a.value, b.error / b.value);
+    return r;
+}
+
 std::string readText(const std::string& path)
 {
     std::ifstream in(path);
@@ -66,10 +74,15 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     // Grid: the unperturbed runs (F0) give D_z, sigma_xy, T_K; each probe force its own chi_z,
     // T_eff. Several seeds of a point are pooled by inverse-variance weights.
     using Key = std::tuple<std::string, std::string, std::string>;
+    struct Probe {
+        std::string force, seed;
+        Measured diffusion, mobility, temperature, mobilityLarge, mobilitySmall, temperatureLarge, temperatureSmall;
+    };
     struct Runs {
-        std::vector<Measured> rate, diffusion, stress, large, small, all, mobility, temperature;
-        std::vector<Measured> pressure, diffusionLarge, diffusionSmall, mobilityLarge, mobilitySmall, temperatureLarge,
-            temperatureSmall;
+        std::vector<Measured> rate, diffusion, stress, large, small, all, inertial;
+        std::vector<Measured> pressure, diffusionLarge, diffusionSmall;
+        std::map<std::string, Measured> unperturbedDiffusion; ///< D_z of F0 by seed
+        std::vector<Probe> probes;
         double largeDiameter = 0.0;
     };
     std::map<Key, Runs> runs;
@@ -84,11 +97,13 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         if (std::stod(e.force) == 0.0) {
             r.rate.push_back(f.scalar("/results/shear_rate"));
             r.diffusion.push_back(f.scalar("/results/all/D_z"));
+            r.unperturbedDiffusion[e.seed] = r.diffusion.back();
             r.stress.push_back(f.scalar("/results/sigma_xy"));
             r.large.push_back(f.scalar("/results/large/T_K"));
             r.small.push_back(f.scalar("/results/small/T_K"));
             r.all.push_back(f.scalar("/results/all/T_K"));
             r.pressure.push_back(f.scalar("/results/pressure"));
+            r.inertial.push_back(f.scalar("/results/inertial_number"));
             r.diffusionLarge.push_back(f.scalar("/results/large/D_z"));
             r.diffusionSmall.push_back(f.scalar("/results/small/D_z"));
             r.largeDiameter = 2.0 * f.configuration("particles", "large-radius");
@@ -97,14 +112,11 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             addRow(s, "T_K" + label, e.friction, e.phi, e.rate, "large", r.large.back());
             addRow(s, "T_K" + label, e.friction, e.phi, e.rate, "small", r.small.back());
         } else {
-            r.mobility.push_back(f.scalar("/results/all/chi_z"));
-            r.temperature.push_back(f.scalar("/results/all/T_eff"));
-            r.mobilityLarge.push_back(f.scalar("/results/large/chi_z"));
-            r.mobilitySmall.push_back(f.scalar("/results/small/chi_z"));
-            r.temperatureLarge.push_back(f.scalar("/results/large/T_eff"));
-            r.temperatureSmall.push_back(f.scalar("/results/small/T_eff"));
-            addRow(s, "chi_z (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.mobility.back());
-            addRow(s, "T_eff (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.temperature.back());
+            r.probes.push_back({e.force, e.seed, f.scalar("/results/all/D_z"), f.scalar("/results/all/chi_z"),
+                                f.scalar("/results/all/T_eff"), f.scalar("/results/large/chi_z"), f.scalar("/results/small/chi_z"),
+                                f.scalar("/results/large/T_eff"), f.scalar("/results/small/T_eff")});
+            addRow(s, "chi_z (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.probes.back().mobility);
+            addRow(s, "T_eff (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.probes.back().temperature);
         }
     }
     // One seed: the run's own numbers; several: their inverse-variance mean.
@@ -124,22 +136,47 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         p.kineticLarge = pooled(r.large);
         p.kineticSmall = pooled(r.small);
         p.kineticAll = pooled(r.all);
-        p.mobility = weightedMean(r.mobility);
-        p.effective = weightedMean(r.temperature);
         p.pressure = pooled(r.pressure);
+        p.inertialNumber = pooled(r.inertial);
         p.diffusionLarge = pooled(r.diffusionLarge);
         p.diffusionSmall = pooled(r.diffusionSmall);
-        p.mobilityLarge = weightedMean(r.mobilityLarge);
-        p.mobilitySmall = weightedMean(r.mobilitySmall);
-        p.effectiveLarge = weightedMean(r.temperatureLarge);
-        p.effectiveSmall = weightedMean(r.temperatureSmall);
         p.largeDiameter = r.largeDiameter;
+        // Only probe runs in linear response give a mobility: a probe that changes the unperturbed
+        // dynamics measures a non-linear response, whatever its error bar.
+        std::vector<Measured> mobility, temperature, mobilityLarge, mobilitySmall, temperatureLarge, temperatureSmall;
+        for (const Probe& q : r.probes) {
+            const auto unperturbed = r.unperturbedDiffusion.find(q.seed);
+            ProbeRun run{q.force, q.seed, {}, ""};
+            run.diffusionRatio = unperturbed == r.unperturbedDiffusion.end() ? Measured{NAN, NAN, "1", ""}
+                                                                             : ratioOf(q.diffusion, unperturbed->second);
+            run.status = linearResponse(run.diffusionRatio);
+            addRow(s, "D_z(f)/D_z(0) (f = " + q.force + " P d_L^2, seed " + q.seed + "): " + run.status, p.friction, p.phi, p.rate,
+                   "all", run.diffusionRatio);
+            p.probes.push_back(run);
+            if (run.status != "linear") continue;
+            ++p.linearProbes;
+            mobility.push_back(q.mobility);
+            temperature.push_back(q.temperature);
+            mobilityLarge.push_back(q.mobilityLarge);
+            mobilitySmall.push_back(q.mobilitySmall);
+            temperatureLarge.push_back(q.temperatureLarge);
+            temperatureSmall.push_back(q.temperatureSmall);
+        }
+        p.mobility = weightedMean(mobility);
+        p.effective = weightedMean(temperature);
+        p.mobilityLarge = weightedMean(mobilityLarge);
+        p.mobilitySmall = weightedMean(mobilitySmall);
+        p.effectiveLarge = weightedMean(temperatureLarge);
+        p.effectiveSmall = weightedMean(temperatureSmall);
         if (r.rate.size() > 1) {
             addRow(s, "D_z (mean over seeds)", p.friction, p.phi, p.rate, "all", p.diffusion);
             addRow(s, "sigma_xy (mean over seeds)", p.friction, p.phi, p.rate, "all", p.stress);
         }
-        addRow(s, "chi_z (mean over forces and seeds)", p.friction, p.phi, p.rate, "all", p.mobility);
-        addRow(s, "T_eff (mean over forces and seeds)", p.friction, p.phi, p.rate, "all", p.effective);
+        // Without a probe run in linear response there is no mean (claims.md lists why).
+        if (p.linearProbes > 0 && std::isfinite(p.mobility.value) && std::isfinite(p.effective.value)) {
+            addRow(s, "chi_z (mean over the linear probe runs)", p.friction, p.phi, p.rate, "all", p.mobility);
+            addRow(s, "T_eff (mean over the linear probe runs)", p.friction, p.phi, p.rate, "all", p.effective);
+        }
         s.grid.push_back(p);
     }
 

@@ -4,6 +4,7 @@
 /// parametric MSD-AD run; the ergodicity comparisons; and the table of every fitted number.
 #pragma once
 
+#include "linear_response.hpp"
 #include "manifest.hpp"
 #include "result_file.hpp"
 
@@ -12,6 +13,13 @@
 
 namespace study {
 
+/// One probe force at a grid point and whether it stays in linear response.
+struct ProbeRun {
+    std::string force, seed;  ///< f in P d_L^2 and the seed, as in the path
+    Measured diffusionRatio;  ///< D_z(f)/D_z(0) [1]
+    std::string status;       ///< "linear", "non-linear" or "not established"
+};
+
 /// One (friction, phi, rate) point of the grid.
 struct GridPoint {
     std::string friction, phi, rate; ///< as in the paths; rate is the paper's r
@@ -19,13 +27,16 @@ struct GridPoint {
     Measured diffusion;               ///< D_z (all) of the unperturbed run [m^2/s]
     Measured stress;                  ///< <sigma_xy> of the unperturbed run [Pa]
     Measured kineticLarge, kineticSmall, kineticAll; ///< T_K per species [J]
-    Measured mobility;                ///< chi_z (all), inverse-variance mean over the probe forces [s/kg]
-    Measured effective;               ///< T_eff (all), inverse-variance mean over the probe forces [J]
+    Measured inertialNumber;          ///< I measured with the sheared pressure, unperturbed run [1]
+    Measured mobility;                ///< chi_z (all), inverse-variance mean over the linear probe runs [s/kg]
+    Measured effective;               ///< T_eff (all), inverse-variance mean over the linear probe runs [J]
     Measured pressure;                ///< contact pressure under shear, unperturbed run [Pa]
     Measured diffusionLarge, diffusionSmall;  ///< D_z per species, unperturbed run [m^2/s]
-    Measured mobilityLarge, mobilitySmall;    ///< chi_z per species, mean over the probe forces [s/kg]
-    Measured effectiveLarge, effectiveSmall;  ///< T_eff per species, mean over the probe forces [J]
+    Measured mobilityLarge, mobilitySmall;    ///< chi_z per species, mean over the linear probe runs [s/kg]
+    Measured effectiveLarge, effectiveSmall;  ///< T_eff per species, mean over the linear probe runs [J]
     double largeDiameter = 0.0;       ///< d_L of the runs [m]
+    std::vector<ProbeRun> probes;     ///< every probe run, used or not
+    int linearProbes = 0;             ///< how many of them entered chi_z and T_eff
 };
 
 /// flow_curves' fits of one (friction, phi).
