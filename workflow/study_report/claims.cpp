@@ -153,7 +153,8 @@ std::string valuesByRate(const StudyData& s, const std::string& friction, const 
     std::string out;
     for (const GridPoint& p : s.grid)
         if (p.friction == friction && p.phi == phi)
-            out += (out.empty() ? "" : ", ") + std::string("r = ") + p.rate + ": " + withError(p.*quantity);
+            out += (out.empty() ? "" : ", ") + std::string("r = ") + p.rate + ": " +
+                   (std::isfinite((p.*quantity).value) ? withError(p.*quantity) : std::string("—"));
     return out;
 }
 
@@ -415,7 +416,7 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
                     "frictional φ = " + phi + " (all but the fastest rate, " + ratesOf(low) + ")", "", "", NAN, ""};
             if (!(std::isfinite(e.error) && e.error < 0.5)) {
                 c.verdict = "inconclusive";
-                c.statistic = "exponent not resolved (error above 0.5)";
+                c.statistic = "not resolved: T_K with a relative error above 50% at a rate of the regime, or the exponent's error above 0.5";
             } else {
                 const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
                 c.pValue = std::min(1.0, 2.0 * oneSidedP(std::max(below, above)));
