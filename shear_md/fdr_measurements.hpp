@@ -325,6 +325,7 @@ private:
             file.writeDataset(curves + "/lag_time", span(c.lagTime), shape, "s", "lag time of the correlators");
             file.writeDataset(curves + "/msd_z", span(c.msd), shape, "m2", "mean-square displacement along z (within charge groups)");
             file.writeDataset(curves + "/msd_z_err", span(c.msdError), shape, "m2", "standard error from origin blocks");
+            writeDiffusiveCheck(file, e, names[k], species[k], sampleTime, est[k], c);
             if (e.hasProbe()) {
                 writeResult(file, std::string(names[k]) + "/chi_z", est[k].mobility, est[k].mobilityError, "s kg-1",
                             "mobility along z, slope of AD/f");
@@ -350,6 +351,26 @@ private:
         std::cout << "  (d_l/d_s = " << 1.0 / config_.packing.sizeRatio << ")\n";
         file.setAttribute("/curves", "fit_from", est[0].fitFrom);
         file.setAttribute("/curves", "fit_to", est[0].fitTo);
+    }
+
+    /// What a reader needs to tell whether D_z is a long-time slope: the MSD where the fit window
+    /// starts (to set against d_L²), D_z from a window reaching back to half that start (equal to
+    /// D_z once the MSD is diffusive), and the number of time blocks behind the errors.
+    void writeDiffusiveCheck(core::io::H5File& file, const core::observe::EinsteinMeasurement& e, const std::string& name,
+                             int species, double sampleTime, const core::observe::EinsteinEstimate& est,
+                             const core::observe::EinsteinCurves& c) const
+    {
+        using namespace core;
+        const observe::EinsteinEstimate wide = e.estimate(species, sampleTime, config_.fitFrom / 2.0);
+        writeResult(file, name + "/D_z_wide_window", wide.diffusion, wide.diffusionError, "m2 s-1",
+                    "D_z fitted from half the fit window's start to max-lag: equal to D_z where the MSD is diffusive");
+        Index start = 0;
+        while (start + 1 < c.lagTime.size() && c.lagTime[start] < est.fitFrom) ++start;
+        writeResult(file, name + "/msd_z_fit_start", c.lagTime.size() > 0 ? c.msd[start] : NAN,
+                    c.lagTime.size() > 0 ? c.msdError[start] : NAN, "m2", "MSD_z at the start of the fit window of D_z and chi_z");
+        const double blocks = static_cast<double>(est.blocks);
+        file.writeDataset("/results/" + name + "/error_blocks", std::span<const double>(&blocks, 1), {}, "1",
+                          "independent time blocks behind the errors of D_z and chi_z (0: fit errors only, a lower bound)");
     }
 
     const ShearMdConfig& config_;

@@ -15,6 +15,7 @@ grid:                        # the D_z, chi_z, T_eff, T_K, stress figures
   particles: 64              # null: the scenes' N = 1000
   strain: 0.5                # or a map rate -> strain
   discard_strain: 0.1        # the start-up, not measured (measure.discard-strain)
+  max_lag_strain: 0.025      # the longest MSD lag as a strain (run-point lagstrain:)
   samples: 400
   reference_pressure: 1.0e+7 # [Pa] sets rates and forces of unjammed (P = 0) packings
 

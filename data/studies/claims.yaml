@@ -1,8 +1,9 @@
-# The paper's claims, each tested (docs/paper-claims.md): the smallest
-# sweep with honest errors that fits in about 2 hours on 2 cores (workflow/scripts/core-hours).
-# Four phi across jamming, both frictions, four rates over 2.5 decades of inertial number
-# (I = 3e-4 ... 1e-1), the unperturbed run and two probe forces at each point (T_eff = D/chi),
-# N = 500. The frictional packings are made frictionless and friction is switched on for the
+# The paper's claims, each tested (docs/paper-claims.md), on the audited protocol (issue 25):
+# probes scaled by the sheared pressure, a discarded start-up, a fit window of fixed strain.
+# Four phi across jamming, both frictions, four rates over 2 decades of inertial number
+# (I = 1e-3 ... 1e-1), the unperturbed run and two probe forces at each point (T_eff = D/chi),
+# N = 500. Not yet rerun: docs/claims/ holds the first protocol's runs (strains 0.5-4, r from 3e-5,
+# no discard, probes scaled by the prepared pressure) under the audited tests. The frictional packings are made frictionless and friction is switched on for the
 # shear (prepare_friction: "0"), so the frictional states below frictional jamming exist and
 # 0.6318 can shear-jam.
 # Run: snakemake --profile workflow/profiles/local --configfile data/studies/claims.yaml
@@ -14,13 +15,17 @@ seeds: ["1"]
 grid:
   friction: [frictional, frictionless]
   phi: ["0.6318", "0.6428", "0.6623", "0.7251"]
-  rate: ["3e-5", "1e-4", "1e-3", "1e-2"]   # the paper's r; I = 10 r
-  force: ["0.01", "0.03"]                 # probe forces in units of P d_L^2 (the linear range)
+  # the paper's r; I = 10 r. The first study's r = 3e-5 (strain 0.5) is dropped: with the start-up
+  # discarded and a diffusive window it would cost 3x the rest of the grid together (issue 25:
+  # drop grid points rather than shorten runs); 3e-4 keeps four rates for Herschel-Bulkley.
+  rate: ["1e-4", "3e-4", "1e-3", "1e-2"]
+  force: ["0.01", "0.03"]                 # probe forces in units of P_shear d_L^2 (the unperturbed run's P)
   particles: 500
   prepare_friction: "0"
-  # strain per rate: the slowest rate costs most (steps per strain ~ 1/I)
-  strain: {"3e-5": 0.5, "1e-4": 1, "1e-3": 3, "1e-2": 4}
-  samples: 2000
+  discard_strain: 1          # the start-up, not measured (the paper averages in the steady state)
+  strain: 5                  # 1 discarded + 4 measured at every rate
+  max_lag_strain: 0.5        # the MSD fit window [0.25, 0.5] of strain: MSD_z ~ 0.01-0.03 d_L^2 at its start
+  samples: 4000
   reference_pressure: 1.0e+7 # [Pa] sets rates and forces of unjammed (P = 0) packings
 
 scan:

@@ -5,7 +5,7 @@
 // fluid) refutes shear-jamming and a rate-independent one reproduces it; a mobility whose probes
 // change D_z decides nothing; T_K exponents are tested in their own regime, the viscosity's as a
 // trend, the yield stress by the plateau of σ_xy; Holm's correction keeps a strong refutation and
-// drops a marginal one.
+// drops a marginal one; a D_z that is not a long-time slope decides nothing.
 #include "claims.hpp"
 #include "study_data.hpp"
 
@@ -239,6 +239,34 @@ TEST(Claims, LinearResponseNeedsTheDiffusionUnchangedAndKnown)
     EXPECT_EQ(study::linearResponse({1.3, 0.05, "1", ""}), "non-linear");
     EXPECT_EQ(study::linearResponse({1.1, 0.5, "1", ""}), "not established");
     EXPECT_EQ(study::linearResponse({NAN, NAN, "1", ""}), "not established");
+}
+
+TEST(Claims, TheDiffusiveRegimeNeedsTheCageLeftAndAStableSlope)
+{
+    const double d = 1e-4; // d_L [m]
+    const study::Measured D{1e-9, 1e-10, "m2 s-1", ""};
+    // MSD 0.05 d² at the window's start, the slope the same from a longer window: diffusive
+    EXPECT_EQ(study::diffusiveRegime({0.05 * d * d, 0.0, "m2", ""}, d, D, {1.05e-9, 1e-10, "m2 s-1", ""}), "diffusive");
+    // MSD 10⁻⁴ d² (the first study's slowest runs): sub-diffusive, and it says why
+    const std::string cage = study::diffusiveRegime({1e-4 * d * d, 0.0, "m2", ""}, d, D, {1.05e-9, 1e-10, "m2 s-1", ""});
+    EXPECT_EQ(cage.rfind("sub-diffusive", 0), 0u) << cage;
+    EXPECT_NE(cage.find("d_L^2"), std::string::npos) << cage;
+    // the cage left but the slope 40% higher from the longer window: still bending
+    const std::string bend = study::diffusiveRegime({0.05 * d * d, 0.0, "m2", ""}, d, D, {1.4e-9, 1e-10, "m2 s-1", ""});
+    EXPECT_NE(bend.find("longer window"), std::string::npos) << bend;
+    // a run without the datasets (before the check existed)
+    EXPECT_EQ(study::diffusiveRegime({NAN, NAN, "", ""}, d, D, {NAN, NAN, "", ""}), "not checked");
+}
+
+TEST(Claims, ASubDiffusivePointDecidesNothing)
+{
+    study::StudyData s = grid("frictional", "0.7251", 0.0, 0.05);
+    EXPECT_EQ(rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0).verdict, "reproduced");
+    for (auto& p : s.grid) p.regime = "sub-diffusive (MSD_z at the window's start 0.0001 d_L^2, below 0.01)";
+    const auto row = rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0);
+    EXPECT_EQ(row.verdict, "inconclusive");
+    EXPECT_NE(row.statistic.find("long-time slope"), std::string::npos) << row.statistic;
+    EXPECT_EQ(rowsOf(study::evaluateClaims(s), "\"the zeroth law\"").at(0).verdict, "inconclusive");
 }
 
 TEST(Claims, HolmKeepsAStrongRefutationAndDropsAMarginalOne)

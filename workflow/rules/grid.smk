@@ -85,6 +85,12 @@ for r in RATE:
         raise ValueError(f"study config: grid.strain for rate {r} is {strain_of(G, r)}, not above grid.discard_strain = {DISCARD}")
 
 
+# The longest lag of the MSD and AD as a strain (grid.max_lag_strain; 0: a sixteenth of the
+# measured run): the fit window must reach the diffusive regime at every rate, which a window
+# proportional to the run cannot promise when the strains differ.
+MAX_LAG_STRAIN = float(G.get("max_lag_strain", 0))
+
+
 def charge_seed(seed, force):
     """Each probe force its own charges (independent runs, not one run seen twice): the seed's
     block of 100, offset by the force's place in grid.force."""
@@ -131,6 +137,7 @@ rule shear:
     params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
             strain=lambda w: strain_of(G, w.rate), samples=G["samples"],
             inertial=lambda w: inertial(w.rate), discard=DISCARD,
+            max_lag=f"--measure.max-lag lagstrain:{MAX_LAG_STRAIN}" if MAX_LAG_STRAIN > 0 else "",
             sheared=lambda w, input: f"--sheared {input.unperturbed}" if input.unperturbed else "",
             probe=lambda w: "" if float(w.force) == 0 else
                 f"--measure.probe-force Pd2:{w.force} --measure.charge-seed {charge_seed(w.seed, w.force)}"
@@ -140,7 +147,7 @@ rule shear:
     group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID))
     shell: "{RUN_POINT} {params.sheared} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
            "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
-           "--output.samples {params.samples} --measure.msd 1 --measure.discard-strain {params.discard} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.discard-strain {params.discard} {params.max_lag} "
            "{params.probe} > {log} 2>&1"
 
 def scan_replica_strain(rate):

@@ -58,6 +58,13 @@ bool resolved(const Measured& m)
            m.error / m.value < kResolved;
 }
 
+/// A grid point whose unperturbed D_z is not a long-time slope (diffusiveRegime): its D_z, χ_z and
+/// T_eff decide nothing. Runs that predate the check ("not checked") still count.
+bool subDiffusive(const GridPoint& p) { return p.regime.rfind("sub-diffusive", 0) == 0; }
+
+/// A quantity of a point, NaN where the point is sub-diffusive.
+Measured ifDiffusive(const GridPoint& p, const Measured& m) { return subDiffusive(p) ? Measured{NAN, NAN, m.unit, m.source} : m; }
+
 /// a/b with the first-order error of independent a and b.
 Measured ratio(const Measured& a, const Measured& b)
 {
@@ -197,6 +204,15 @@ std::string nonLinearRates(const StudyData& s, const std::string& friction, cons
     return out.empty() ? "" : "; no probe run in linear response at " + out;
 }
 
+/// The grid points of one (friction, φ) left out as sub-diffusive, as "; D_z not diffusive at r = …".
+std::string subDiffusiveRates(const StudyData& s, const std::string& friction, const std::string& phi)
+{
+    std::string out;
+    for (const GridPoint& p : s.grid)
+        if (p.friction == friction && p.phi == phi && subDiffusive(p)) out += (out.empty() ? "" : "; ") + std::string("r = ") + p.rate + ": " + p.regime;
+    return out.empty() ? "" : "; D_z not a long-time slope at " + out;
+}
+
 /// T_eff independent of γ̇: the slope of ln T_eff against ln γ̇ is 0.
 void rateIndependence(const StudyData& s, std::vector<Claim>& out)
 {
@@ -209,13 +225,14 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
             if (std::stod(phi) < from) continue;
             any = true;
             std::string rates;
-            const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return p.effective; }, rates);
+            const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return ifDiffusive(p, p.effective); }, rates);
             Claim c{claim, paper, "", friction + " φ = " + phi + (rates.empty() ? "" : " (" + rates + ")"), "", "", NAN, ""};
             if (slope.points < 3) {
                 c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates: " + valuesByRate(s, friction, phi, &GridPoint::effective) +
                          runLengthNeeded(s, friction, phi);
                 c.verdict = "inconclusive";
-                c.statistic = "a slope needs T_eff with relative error below 50% at 3 rates or more" + nonLinearRates(s, friction, phi);
+                c.statistic = "a slope needs T_eff with relative error below 50% at 3 rates or more" + nonLinearRates(s, friction, phi) +
+                              subDiffusiveRates(s, friction, phi);
             } else {
                 c.ours = "d ln T_eff / d ln γ̇ = " + withError(slope.value, slope.error);
                 const double t = slope.value / slope.error;
@@ -243,7 +260,7 @@ void zerothLaw(const StudyData& s, std::vector<Claim>& out)
     int k = 0;
     std::string points;
     for (const GridPoint& p : s.grid) {
-        if (!resolved(p.effectiveLarge) || !resolved(p.effectiveSmall)) continue;
+        if (subDiffusive(p) || !resolved(p.effectiveLarge) || !resolved(p.effectiveSmall)) continue;
         const double z = (p.effectiveLarge.value - p.effectiveSmall.value) / std::hypot(p.effectiveLarge.error, p.effectiveSmall.error);
         chi2 += z * z;
         const Measured r = ratio(p.effectiveLarge, p.effectiveSmall);
@@ -289,7 +306,11 @@ void speciesRatio(const StudyData& s, std::vector<Claim>& out, const std::string
     }
     const Measured r = ratio(p->*small, p->*large);
     Claim c{claim, paper, withError(r), pointName(*p) + (p->phi == phi ? "" : " (the paper's φ = " + phi + " is not in the grid)"), "", "", NAN, ""};
-    if (fromProbes && !p->probes.empty() && p->linearProbes == 0) {
+    if (subDiffusive(*p)) {
+        c.ours = "—";
+        c.verdict = "inconclusive";
+        c.statistic = "D_z is not a long-time slope there: " + p->regime;
+    } else if (fromProbes && !p->probes.empty() && p->linearProbes == 0) {
         c.ours = "—";
         c.verdict = "inconclusive";
         c.statistic = "no probe run in linear response: " + probesNotUsed(*p) + " (tolerance " + number(kLinearTolerance) + ")";
@@ -311,17 +332,23 @@ void reducedDiffusion(const StudyData& s, std::vector<Claim>& out)
         out.push_back(missing(claim, paper, "no frictionless φ = 0.7251 run"));
         return;
     }
+    // The slowest rate whose D_z is a long-time slope: the quasi-static end that the grid measures.
     std::string all;
-    const GridPoint* slowest = points.front();
+    const GridPoint* slowest = nullptr;
     for (const GridPoint* p : points) {
         const double scale = p->shearRate.value * p->largeDiameter * p->largeDiameter;
         all += (all.empty() ? "" : ", ") + std::string("r = ") + p->rate + ": " +
-               withError(p->diffusionLarge.value / scale, p->diffusionLarge.error / scale);
-        if (p->shearRate.value < slowest->shearRate.value) slowest = p;
+               withError(p->diffusionLarge.value / scale, p->diffusionLarge.error / scale) + (subDiffusive(*p) ? " (sub-diffusive)" : "");
+        if (!subDiffusive(*p) && (!slowest || p->shearRate.value < slowest->shearRate.value)) slowest = p;
+    }
+    if (!slowest) {
+        out.push_back({claim, paper, "all rates: " + all, "frictionless φ = 0.7251", "inconclusive",
+                       "D_z is not a long-time slope at any rate" + subDiffusiveRates(s, "frictionless", "0.7251"), NAN, ""});
+        return;
     }
     const double scale = slowest->shearRate.value * slowest->largeDiameter * slowest->largeDiameter;
     const Measured d{slowest->diffusionLarge.value / scale, slowest->diffusionLarge.error / scale, "1", ""};
-    Claim c{claim, paper, withError(d) + " at the slowest rate (all rates: " + all + ")", pointName(*slowest), "", "", NAN, ""};
+    Claim c{claim, paper, withError(d) + " at the slowest diffusive rate (all rates: " + all + ")", pointName(*slowest), "", "", NAN, ""};
     c.verdict = compare(d, 0.046, resolved(slowest->diffusionLarge), c.statistic, c.pValue);
     c.statistic += "; d = d_L. Read with d = the radius, ours would be 4x larger; the ratio does not depend on the "
                    "time unit (D and γ̇ share it), so the rate reading I = 10 r changes only which γ̇ is compared";
@@ -684,8 +711,11 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
           "come from at most 8 time blocks); a number with a relative error above 50% decides nothing (inconclusive). "
           "A probe run counts only in linear response: D_z under the probe within "
        << static_cast<int>(100 * kLinearTolerance)
-       << "% of D_z without it (the same seed), known to better than that; the table below the claims lists every probe "
-          "run and its check. Rates are the paper's r read as I = 10 r (physics.md §1.5a); each row names the rates its "
+       << "% of D_z without it (the same seed), known to better than that; and a grid point counts only where D_z is a "
+          "long-time slope: MSD_z at the fit window's start at least "
+       << kDiffusiveMsd << " d_L² and D_z within " << static_cast<int>(100 * kWindowTolerance)
+       << "% of its value from a window reaching back to half that start (runs that predate this check: not checked, "
+          "counted). The table below the claims lists every probe run and both checks. Rates are the paper's r read as I = 10 r (physics.md §1.5a); each row names the rates its "
           "fit spans.\n\n"
        << "Verdicts: " << count["reproduced"] << " reproduced, " << count["refuted"] << " refuted, " << count["inconclusive"]
        << " inconclusive. " << tested << " rows carry a test: at 95% each, about " << number(kAlpha * tested, 2)
@@ -703,12 +733,13 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
     // Every probe run with its check: a run that fails it is kept here with the reason and enters no verdict.
     md << "\n## The probe runs and their linear-response check\n\n"
        << "I = 10 r is the nominal inertial number; I measured uses the sheared pressure of the unperturbed run.\n\n"
-       << "| friction | φ | r | I = 10 r | I measured | f [P d_L²] | seed | D_z(f)/D_z(0) | used |\n|---|---|---|---|---|---|---|---|---|\n";
+       << "| friction | φ | r | I = 10 r | I measured | D_z(0) | f [P d_L²] | seed | D_z(f)/D_z(0) | used |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const GridPoint& p : study.grid)
         for (const ProbeRun& q : p.probes)
             md << "| " << p.friction << " | " << p.phi << " | " << p.rate << " | " << number(10.0 * std::stod(p.rate), 2) << " | "
-               << withError(p.inertialNumber) << " | " << q.force << " | " << q.seed << " | " << withError(q.diffusionRatio) << " | "
-               << (q.status == "linear" ? std::string("yes") : "no: " + q.status) << " |\n";
+               << withError(p.inertialNumber) << " | " << p.regime << " | " << q.force << " | " << q.seed << " | " << withError(q.diffusionRatio) << " | "
+               << (q.status != "linear" ? "no: " + q.status : subDiffusive(p) ? std::string("no: D_z(0) sub-diffusive") : std::string("yes"))
+               << " |\n";
 }
 
 } // namespace study

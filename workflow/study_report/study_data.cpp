@@ -82,6 +82,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         std::vector<Measured> rate, diffusion, stress, large, small, all, inertial;
         std::vector<Measured> pressure, diffusionLarge, diffusionSmall;
         std::map<std::string, Measured> unperturbedDiffusion; ///< D_z of F0 by seed
+        std::vector<std::string> regimes;                      ///< diffusiveRegime of each F0
         std::vector<Probe> probes;
         double largeDiameter = 0.0;
     };
@@ -107,6 +108,9 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             r.diffusionLarge.push_back(f.scalar("/results/large/D_z"));
             r.diffusionSmall.push_back(f.scalar("/results/small/D_z"));
             r.largeDiameter = 2.0 * f.configuration("particles", "large-radius");
+            const auto optional = [&](const std::string& name) { return f.has(name) ? f.scalar(name) : Measured{NAN, NAN, "", ""}; };
+            r.regimes.push_back(diffusiveRegime(optional("/results/all/msd_z_fit_start"), r.largeDiameter, r.diffusion.back(),
+                                                optional("/results/all/D_z_wide_window")));
             addRow(s, "D_z" + label, e.friction, e.phi, e.rate, "all", r.diffusion.back());
             addRow(s, "sigma_xy" + label, e.friction, e.phi, e.rate, "all", r.stress.back());
             addRow(s, "T_K" + label, e.friction, e.phi, e.rate, "large", r.large.back());
@@ -141,6 +145,9 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         p.diffusionLarge = pooled(r.diffusionLarge);
         p.diffusionSmall = pooled(r.diffusionSmall);
         p.largeDiameter = r.largeDiameter;
+        // The worst seed decides: one sub-diffusive run makes the pooled D_z a mix of regimes.
+        for (const std::string& regime : r.regimes)
+            if (regime != "not checked" && (p.regime == "not checked" || p.regime == "diffusive")) p.regime = regime;
         // Only probe runs in linear response give a mobility: a probe that changes the unperturbed
         // dynamics measures a non-linear response, whatever its error bar.
         std::vector<Measured> mobility, temperature, mobilityLarge, mobilitySmall, temperatureLarge, temperatureSmall;

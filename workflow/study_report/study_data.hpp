@@ -4,6 +4,7 @@
 /// parametric MSD-AD run; the ergodicity comparisons; and the table of every fitted number.
 #pragma once
 
+#include "diffusive_regime.hpp"
 #include "linear_response.hpp"
 #include "manifest.hpp"
 #include "result_file.hpp"
@@ -35,6 +36,7 @@ struct GridPoint {
     Measured mobilityLarge, mobilitySmall;    ///< chi_z per species, mean over the linear probe runs [s/kg]
     Measured effectiveLarge, effectiveSmall;  ///< T_eff per species, mean over the linear probe runs [J]
     double largeDiameter = 0.0;       ///< d_L of the runs [m]
+    std::string regime = "not checked"; ///< of the unperturbed runs' D_z (diffusiveRegime; the worst seed)
     std::vector<ProbeRun> probes;     ///< every probe run, used or not
     int linearProbes = 0;             ///< how many of them entered chi_z and T_eff
 };
