@@ -65,16 +65,6 @@ bool subDiffusive(const GridPoint& p) { return p.regime.rfind("sub-diffusive", 0
 /// A quantity of a point, NaN where the point is sub-diffusive.
 Measured ifDiffusive(const GridPoint& p, const Measured& m) { return subDiffusive(p) ? Measured{NAN, NAN, m.unit, m.source} : m; }
 
-/// a/b with the first-order error of independent a and b.
-Measured ratio(const Measured& a, const Measured& b)
-{
-    Measured r;
-    r.value = a.value / b.value;
-    r.error = std::abs(r.value) * std::hypot(a.error / a.value, b.error / b.value);
-    r.unit = "1";
-    return r;
-}
-
 /// Weighted least squares of y against x: slope, its standard error, and χ²/(n − 2).
 struct Slope {
     double value = NAN, error = NAN, reducedChi2 = NAN;
@@ -263,7 +253,7 @@ void zerothLaw(const StudyData& s, std::vector<Claim>& out)
         if (subDiffusive(p) || !resolved(p.effectiveLarge) || !resolved(p.effectiveSmall)) continue;
         const double z = (p.effectiveLarge.value - p.effectiveSmall.value) / std::hypot(p.effectiveLarge.error, p.effectiveSmall.error);
         chi2 += z * z;
-        const Measured r = ratio(p.effectiveLarge, p.effectiveSmall);
+        const Measured r = ratioOf(p.effectiveLarge, p.effectiveSmall);
         sumW += 1.0 / (r.error * r.error);
         sumRatio += r.value / (r.error * r.error);
         ++k;
@@ -304,7 +294,7 @@ void speciesRatio(const StudyData& s, std::vector<Claim>& out, const std::string
         out.push_back(missing(claim, paper, "no " + friction + " run"));
         return;
     }
-    const Measured r = ratio(p->*small, p->*large);
+    const Measured r = ratioOf(p->*small, p->*large);
     Claim c{claim, paper, withError(r), pointName(*p) + (p->phi == phi ? "" : " (the paper's φ = " + phi + " is not in the grid)"), "", "", NAN, ""};
     if (subDiffusive(*p)) {
         c.ours = "—";

@@ -20,6 +20,14 @@ struct Measured {
     std::string unit, source;
 };
 
+/// a/b with the first-order error of independent a and b [1].
+inline Measured ratioOf(const Measured& a, const Measured& b)
+{
+    const double value = a.value / b.value;
+    return {value, std::abs(value) * std::hypot(a.error / a.value, b.error / b.value), "1",
+            "ratio of " + a.source + " over " + b.source};
+}
+
 /// The study's per-run summary (workflow/scripts/summarize, a TSV of file, dataset, value, error,
 /// unit): the numbers of every result file without the file.
 class Summary {

@@ -42,14 +42,6 @@ double jsonNumber(const std::string& json, const std::string& key, const std::st
     return match[1] == "null" ? NAN : std::stod(match[1]);
 }
 
-/// a/b with the first-order error of independent a and b.
-Measured ratioOf(const Measured& a, const Measured& b)
-{
-    Measured r{a.value / b.value, NAN, "1", "ratio of " + a.source + " over " + b.source};
-    r.error = std::abs(r.value) * std::hypot(a.error / a.value, b.error / b.value);
-    return r;
-}
-
 std::string readText(const std::string& path)
 {
     std::ifstream in(path);
