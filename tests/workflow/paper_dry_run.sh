@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: MIT
 # The paper study's dry run (snakemake -n, data/studies/paper.yaml): the job count of every rule,
 # and a runtime and memory request on every job that goes to a scheduler (slowest runs: hours).
+# Bad study files (a misspelt key, a missing section or key, a strain not above the discard)
+# exit 2 with a message naming the key, before any job is planned.
 #   paper_dry_run.sh <source-dir> <work-dir>
 set -u
 src=$1
@@ -36,4 +38,17 @@ read -r jobs ok total longest bad < "$work/requests"
 check "every one of the $jobs scheduled jobs requests runtime and mem_mb ($ok do${bad:+; missing:$bad})" '[ "$jobs" -eq 793 ] && [ "$ok" -eq "$jobs" ]'
 check "the longest request is hours ($((longest / 60)) h)" [ "$longest" -ge 120 ]
 echo "# paper study: 816 jobs, $((total / 60)) core-hours requested (cost.safety included)"
+
+bad() {  # bad <name> <expected words> <sed expression on claims.yaml>
+    bad_file=$work/bad_${#1}.yaml bad_log=$work/bad_${#1}.log bad_words=$2
+    sed "$3" data/studies/claims.yaml > "$bad_file"
+    snakemake --configfile "$bad_file" --config "results=$work/bad" -n > "$bad_log" 2>&1
+    bad_rc=$?
+    check "a study file with $1 exits 2 naming '$2' (exit code $bad_rc)" \
+        '[ "$bad_rc" -eq 2 ] && grep -q "study config: .*$bad_words" "$bad_log" && [ ! -e "$work/bad" ]'
+}
+bad "a misspelt grid key" "grid.discard_strian" 's/^  discard_strain:/  discard_strian:/'
+bad "an unknown section" "reprot" 's/^report:/reprot:/'
+bad "no probe forces" "lacks force" '/^  force: \[/d'
+bad "a strain not above the discard" "not above grid.discard_strain" 's/^  discard_strain: 1 /  discard_strain: 6 /'
 finish

@@ -6,13 +6,42 @@
 def texts(values, key):
     """The sweep values as the strings that go into paths (YAML 0.50 would become '0.5')."""
     if not isinstance(values, list) or not values:
-        raise ValueError(f"study config: '{key}' must be a non-empty list of quoted values")
+        config_error(f"'{key}' must be a non-empty list of quoted values")
     for v in values:
         if not isinstance(v, str):
-            raise ValueError(f"study config: '{key}' holds {v!r}; quote every value (\"{v}\")")
+            config_error(f"'{key}' holds {v!r}; quote every value (\"{v}\")")
     return values
 
 
+# Every key a grid study may hold, by section: a misspelt key would otherwise be ignored and the
+# study run without it (its claims then resting on a default nobody chose).
+GRID_KEYS = {
+    "grid": {"friction", "phi", "rate", "force", "particles", "prepare_friction", "strain", "samples",
+             "reference_pressure", "discard_strain", "max_lag_strain"},
+    "scan": {"points", "forces", "realisations", "strain", "samples"},
+    "isf": {"points", "switch_on_force", "isf_force", "realisations", "strain", "samples"},
+    "emulsion": {"scene", "particles", "rate", "probe_force", "strain", "samples", "inherent_every"},
+    "anneal": {"schedules"},
+    "compare": {"anneal", "anneal_shorter", "target_strain", "target_seeds", "discard", "bootstrap"},
+    "report": {"parametric"},
+}
+REQUIRED_KEYS = {"grid": {"friction", "phi", "rate", "force", "strain", "samples", "reference_pressure"},
+                 "scan": {"forces", "realisations", "strain", "samples"},
+                 "isf": {"switch_on_force", "isf_force", "realisations", "strain", "samples"},
+                 "emulsion": {"scene", "rate", "probe_force", "strain", "samples"},
+                 "anneal": {"schedules"}, "compare": {"anneal", "discard", "bootstrap"}, "report": {"parametric"}}
+TOP_KEYS = set(GRID_KEYS) | {"study", "results", "build", "seeds", "cost", "group_below_minutes", "ergodicity"}
+for key in set(config) - TOP_KEYS:
+    config_error(f"unknown key '{key}'; allowed: {', '.join(sorted(TOP_KEYS))}")
+for section, keys in GRID_KEYS.items():
+    if not isinstance(config.get(section), dict):
+        config_error(f"a grid study needs the section '{section}' (keys: {', '.join(sorted(keys))})")
+    unknown = set(config[section]) - keys
+    if unknown:
+        config_error(f"unknown key {section}.{sorted(unknown)[0]}; allowed in '{section}': {', '.join(sorted(keys))}")
+    missing = REQUIRED_KEYS[section] - set(config[section])
+    if missing:
+        config_error(f"'{section}' lacks {', '.join(sorted(missing))}, which the claims need")
 G, SCAN, ISF, EMU, ANN, CMP = (config[k] for k in ("grid", "scan", "isf", "emulsion", "anneal", "compare"))
 FRICTION = texts(G["friction"], "grid.friction")
 PHI = texts(G["phi"], "grid.phi")
@@ -21,15 +50,15 @@ FORCE = ["0"] + texts(G["force"], "grid.force")        # F0: the unperturbed run
 SEED = texts(config["seeds"], "seeds")
 for f in FRICTION:
     if f not in ("frictional", "frictionless"):
-        raise ValueError(f"study config: grid.friction holds '{f}'; allowed: frictional, frictionless")
+        config_error(f"grid.friction holds '{f}'; allowed: frictional, frictionless")
 if len(RATE) < 4:
-    raise ValueError("study config: grid.rate needs at least 4 rates (the Herschel-Bulkley fit of flow_curves)")
+    config_error("grid.rate needs at least 4 rates (the Herschel-Bulkley fit of flow_curves)")
 
 
 def scene(friction, phi):
     path = f"data/scenes/paper_{friction}_phi{phi}.ini"
     if not os.path.isfile(path):
-        raise ValueError(f"study config: no scene {path} for friction={friction}, phi={phi}")
+        config_error(f"no scene {path} for friction={friction}, phi={phi}")
     return path
 
 
@@ -82,7 +111,7 @@ P_REF = G["reference_pressure"]
 DISCARD = float(G.get("discard_strain", 0))
 for r in RATE:
     if strain_of(G, r) <= DISCARD:
-        raise ValueError(f"study config: grid.strain for rate {r} is {strain_of(G, r)}, not above grid.discard_strain = {DISCARD}")
+        config_error(f"grid.strain for rate {r} is {strain_of(G, r)}, not above grid.discard_strain = {DISCARD}")
 
 
 # The longest lag of the MSD and AD as a strain (grid.max_lag_strain; 0: a sixteenth of the

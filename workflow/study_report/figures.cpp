@@ -94,31 +94,23 @@ std::vector<Figure> drawFigures(const StudyData& s, const std::string& dir)
         {"T_eff", "Effective temperature T_eff = D_z/χ_z", "T_{eff} [J]", 6, "T_eff (Einstein route, permanent probe) against the shear rate, inverse-variance mean over the probe forces"},
     };
     for (const std::string& friction : frictions) {
-        // Log axes only when every value is positive (short runs can give a negative chi_z).
-        auto allPositive = [&](int column) {
+        // Whether `test` holds for the value of a data-file column at every point (all) or at one (any).
+        auto columnHolds = [&](int column, bool all, auto test) {
             for (const auto& [key, points] : byPhi)
                 if (key.first == friction)
                     for (const GridPoint& p : points) {
                         const double v = column == 2 ? p.diffusion.value : column == 4 ? p.mobility.value
                                        : column == 6 ? p.effective.value : column == 8 ? std::min(p.kineticLarge.value, p.kineticSmall.value)
                                        : column == 12 ? p.stress.value : scaledViscosity(p).first;
-                        if (!(v > 0.0)) return false;
+                        if (test(v) != all) return !all;
                     }
-            return true;
+            return all;
         };
+        // Log axes only when every value is positive (short runs can give a negative chi_z).
+        auto allPositive = [&](int column) { return columnHolds(column, true, [](double v) { return v > 0.0; }); };
         // A panel with no finite point (no probe run in linear response, say) says so instead of
         // failing gnuplot on an empty plot.
-        auto anyFinite = [&](int column) {
-            for (const auto& [key, points] : byPhi)
-                if (key.first == friction)
-                    for (const GridPoint& p : points) {
-                        const double v = column == 2 ? p.diffusion.value : column == 4 ? p.mobility.value
-                                       : column == 6 ? p.effective.value : column == 8 ? std::min(p.kineticLarge.value, p.kineticSmall.value)
-                                       : column == 12 ? p.stress.value : scaledViscosity(p).first;
-                        if (std::isfinite(v)) return true;
-                    }
-            return false;
-        };
+        auto anyFinite = [&](int column) { return columnHolds(column, false, [](double v) { return std::isfinite(v); }); };
         auto plotPhis = [&](int column, const std::string& extra) {
             if (!anyFinite(column)) {
                 g << "  set label 1 \"no point measured (claims.md: the probe runs' linear-response check)\" at graph 0.5, 0.5 center\n"
