@@ -269,6 +269,23 @@ TEST(Claims, ASubDiffusivePointDecidesNothing)
     EXPECT_EQ(rowsOf(study::evaluateClaims(s), "\"the zeroth law\"").at(0).verdict, "inconclusive");
 }
 
+TEST(Claims, TheDegreesOfFreedomComeFromTheFewestErrorBlocks)
+{
+    // D_s/D_l = 1.233 + 2.6σ: beyond t(7 dof) = 2.36, within t(3 dof) = 3.18
+    study::StudyData s = grid("frictional", "0.7251", 0.0, 0.05);
+    for (auto& p : s.grid) {
+        p.diffusionLarge = m(1e-9, 0.01, "m^2/s");
+        p.diffusionSmall = {1.233e-9 * 1.1, 0.0, "m^2/s", ""};
+        const double ratio = 1.233 * 1.1, error = (ratio - 1.233) / 2.6;
+        p.diffusionSmall.error = std::sqrt(std::pow(error / ratio, 2) - 1e-4) * p.diffusionSmall.value;
+    }
+    EXPECT_EQ(rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0).verdict, "refuted");
+    s.errorBlocks = 4;
+    const auto row = rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0);
+    EXPECT_EQ(row.verdict, "reproduced") << row.statistic;
+    EXPECT_NE(row.statistic.find("3 dof"), std::string::npos) << row.statistic;
+}
+
 TEST(Claims, HolmKeepsAStrongRefutationAndDropsAMarginalOne)
 {
     // three tests (p = 0.001, 0.03, 0.2) and an untested row: 0.001 <= 0.05/3 stays refuted,

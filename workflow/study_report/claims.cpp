@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// The paper's claims against the study's numbers (physics.md §1.4 lists them with the runs they
-/// come from). Every verdict is a test at 95% confidence against Student's t with 7 degrees of
-/// freedom: shear_md's D_z and χ_z errors come from at most 8 time blocks. A number too noisy to
+/// come from). Every verdict is a test at 95% confidence against Student's t whose degrees of
+/// freedom are the fewest time blocks behind the study's D_z and χ_z errors, less one (7 for
+/// shear_md's 8 blocks). A number too noisy to
 /// decide (relative error above 50%, or fewer than three resolved rates for a slope) makes the row
 /// inconclusive rather than "compatible"; so does a mobility without a probe run in linear
 /// response. Holm's correction over every tested row gives the adjusted verdicts.
@@ -25,16 +26,20 @@ namespace {
 
 constexpr double kResolved = 0.5;      ///< largest relative error of a number that counts
 constexpr double kAlpha = 0.05;        ///< every test's level
-constexpr double kDegreesOfFreedom = 7.0; ///< 8 time blocks, the most shear_md's errors come from
+/// The degrees of freedom of every test: the fewest time blocks behind the study's D_z and χ_z
+/// errors, less one (StudyData::errorBlocks). Set by evaluateClaims for the table it makes.
+double degreesOfFreedom = 7.0;
 
-/// Two-sided and one-sided 95% critical values of t with 7 degrees of freedom (2.36 and 1.89).
-const double kT95 = gsl_cdf_tdist_Pinv(1.0 - kAlpha / 2.0, kDegreesOfFreedom);
-const double kT95OneSided = gsl_cdf_tdist_Pinv(1.0 - kAlpha, kDegreesOfFreedom);
+/// Two-sided and one-sided 95% critical values of t (2.36 and 1.89 at 7 degrees of freedom).
+double tTwoSided() { return gsl_cdf_tdist_Pinv(1.0 - kAlpha / 2.0, degreesOfFreedom); }
+double tOneSided() { return gsl_cdf_tdist_Pinv(1.0 - kAlpha, degreesOfFreedom); }
 
-double twoSidedP(double t) { return 2.0 * gsl_cdf_tdist_Q(std::abs(t), kDegreesOfFreedom); }
-double oneSidedP(double t) { return gsl_cdf_tdist_Q(t, kDegreesOfFreedom); }
+double twoSidedP(double t) { return 2.0 * gsl_cdf_tdist_Q(std::abs(t), degreesOfFreedom); }
+double oneSidedP(double t) { return gsl_cdf_tdist_Q(t, degreesOfFreedom); }
 
-std::string tLimit() { return "|t| ≤ " + std::to_string(kT95).substr(0, 4) + ", 7 dof"; }
+std::string dofText();
+
+std::string tLimit() { return "|t| ≤ " + std::to_string(tTwoSided()).substr(0, 4) + ", " + dofText(); }
 
 std::string number(double x, int digits = 3)
 {
@@ -42,6 +47,8 @@ std::string number(double x, int digits = 3)
     s << std::setprecision(digits) << x;
     return s.str();
 }
+
+std::string dofText() { return number(degreesOfFreedom) + " dof"; }
 
 std::string withError(double value, double error, const std::string& unit = "")
 {
@@ -116,7 +123,7 @@ std::string compare(const Measured& x, double target, bool isResolved, std::stri
     const double t = (x.value - target) / x.error;
     p = twoSidedP(t);
     statistic = tText(t) + " against " + number(target) + " (two-sided, 95%: " + tLimit() + ")";
-    return std::abs(t) <= kT95 ? "reproduced" : "refuted";
+    return std::abs(t) <= tTwoSided() ? "reproduced" : "refuted";
 }
 
 const GridPoint* findPoint(const StudyData& s, const std::string& friction, const std::string& phi, bool fastest)
@@ -230,8 +237,8 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
                 c.statistic = "weighted fit over " + std::to_string(slope.points) + " rates, χ²/dof = " +
                               number(slope.reducedChi2, 2) + "; " + tText(t) + " against 0 (" + tLimit() + ")";
                 // A slope of ±0.5 must be excluded for "independent" to mean anything.
-                if (std::abs(t) > kT95) c.verdict = "refuted";
-                else if (slope.error * kT95 < 0.5) c.verdict = "reproduced";
+                if (std::abs(t) > tTwoSided()) c.verdict = "refuted";
+                else if (slope.error * tTwoSided() < 0.5) c.verdict = "reproduced";
                 else {
                     c.verdict = "inconclusive";
                     c.statistic += "; the 95% interval does not exclude a slope of ±0.5";
@@ -438,8 +445,8 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
                 const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
                 c.pValue = std::min(1.0, 2.0 * oneSidedP(std::max(below, above)));
                 c.statistic = "distance below 0.61: " + number(below, 2) + " σ, above 1.01: " + number(above, 2) + " σ (95%: " +
-                              number(kT95, 3) + " σ, 7 dof)" + damping;
-                c.verdict = below > kT95 || above > kT95 ? "refuted" : "reproduced";
+                              number(tTwoSided(), 3) + " σ, " + dofText() + ")" + damping;
+                c.verdict = below > tTwoSided() || above > tTwoSided() ? "refuted" : "reproduced";
             }
             out.push_back(c);
         }
@@ -470,15 +477,15 @@ void viscosityTrend(const StudyData& s, std::vector<Claim>& out)
         return (to.viscosityExponent.value - from.viscosityExponent.value) / std::hypot(to.viscosityExponent.error, from.viscosityExponent.error);
     };
     int rises = 0;
-    for (std::size_t k = 1; k < fits.size(); ++k) rises += step(*fits[k - 1], *fits[k]) > kT95OneSided;
+    for (std::size_t k = 1; k < fits.size(); ++k) rises += step(*fits[k - 1], *fits[k]) > tOneSided();
     const double t = step(*fits.front(), *fits.back());
     Claim c{claim, "a trend toward −1 with φ (the paper: \"the trend is correct\")", sequence,
             "flow_curves, frictionless φ = " + fits.front()->phi + " to " + fits.back()->phi + ", every rate of the grid", "", "", NAN, ""};
     c.pValue = oneSidedP(t); // refuted if the densest exponent lies significantly above the loosest
-    c.statistic = tText(t) + " of the change from the loosest to the densest φ (one-sided, 7 dof: falls if below −" +
-                  number(kT95OneSided, 3) + ", rises if above); " + std::to_string(rises) + " of " + std::to_string(fits.size() - 1) +
+    c.statistic = tText(t) + " of the change from the loosest to the densest φ (one-sided, " + dofText() + ": falls if below −" +
+                  number(tOneSided(), 3) + ", rises if above); " + std::to_string(rises) + " of " + std::to_string(fits.size() - 1) +
                   " steps between neighbouring φ rise significantly";
-    c.verdict = t > kT95OneSided ? "refuted" : (t < -kT95OneSided && rises == 0 ? "reproduced" : "inconclusive");
+    c.verdict = t > tOneSided() ? "refuted" : (t < -tOneSided() && rises == 0 ? "reproduced" : "inconclusive");
     out.push_back(c);
 }
 
@@ -502,10 +509,10 @@ Plateau stressPlateau(const StudyData& s, const std::string& friction, const std
         out.text = "σ_xy not resolved at the three slowest rates";
         return out;
     }
-    const double upper = out.slope.value + kT95OneSided * out.slope.error, lower = out.slope.value - kT95OneSided * out.slope.error;
+    const double upper = out.slope.value + tOneSided() * out.slope.error, lower = out.slope.value - tOneSided() * out.slope.error;
     out.verdict = upper < kPlateauSlope ? "plateau" : (lower > kPlateauSlope ? "no plateau" : "");
     out.text = "d ln σ_xy / d ln γ̇ = " + withError(out.slope.value, out.slope.error) + " over " + ratesOf(points) +
-               " (a plateau if its one-sided 95% bound, 7 dof, stays below " + number(kPlateauSlope) + ")";
+               " (a plateau if its one-sided 95% bound, " + dofText() + ", stays below " + number(kPlateauSlope) + ")";
     return out;
 }
 
@@ -543,9 +550,9 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
                     "flow_curves, " + f.friction + " φ = " + f.phi, "", "", NAN, ""};
             if (ok) {
                 const double t = y.value / y.error;
-                c.pValue = gsl_cdf_tdist_P(t, kDegreesOfFreedom); // refuted if σ_0 is significantly below 0
-                c.statistic = tText(t) + " of σ_0 against 0 (one-sided at 95%: t > " + number(kT95OneSided, 3) + ", 7 dof)";
-                c.verdict = t > kT95OneSided ? "reproduced" : (t < -kT95OneSided ? "refuted" : "inconclusive");
+                c.pValue = gsl_cdf_tdist_P(t, degreesOfFreedom); // refuted if σ_0 is significantly below 0
+                c.statistic = tText(t) + " of σ_0 against 0 (one-sided at 95%: t > " + number(tOneSided(), 3) + ", " + dofText() + ")";
+                c.verdict = t > tOneSided() ? "reproduced" : (t < -tOneSided() ? "refuted" : "inconclusive");
             } else {
                 // The paper's own criterion where the fit cannot separate σ_0 from A γ̇^n.
                 c.statistic = "the fit did not converge (σ_xy flatter than any power); the paper's criterion instead: ";
@@ -584,8 +591,8 @@ void shearJamming(const StudyData& s, std::vector<Claim>& out)
     const double t = (slope.value - 1.0) / slope.error;
     c.pValue = oneSidedP(t); // refuted (a fluid) if the slope is significantly above 1
     c.statistic = "a fluid follows Bagnold, P ∝ γ̇² (slope 2); jammed, P stays finite (slope 0). " + tText(t) +
-                  " against 1, one-sided (7 dof): jammed if below −" + number(kT95OneSided, 3) + ", fluid if above";
-    c.verdict = t < -kT95OneSided ? "reproduced" : (t > kT95OneSided ? "refuted" : "inconclusive");
+                  " against 1, one-sided (" + dofText() + "): jammed if below −" + number(tOneSided(), 3) + ", fluid if above";
+    c.verdict = t < -tOneSided() ? "reproduced" : (t > tOneSided() ? "refuted" : "inconclusive");
     out.push_back(c);
 }
 
@@ -607,7 +614,7 @@ void isfAgreement(const StudyData& s, std::vector<Claim>& out)
                              std::hypot(r.isfTemperature.error, r.einsteinTemperature.error);
             c.pValue = twoSidedP(t);
             c.statistic = tText(t) + " of the difference (two-sided, 95%: " + tLimit() + ")";
-            c.verdict = std::abs(t) <= kT95 ? "reproduced" : "refuted";
+            c.verdict = std::abs(t) <= tTwoSided() ? "reproduced" : "refuted";
         }
         out.push_back(c);
     }
@@ -659,6 +666,7 @@ void adjustForMultipleTests(std::vector<Claim>& claims)
 
 std::vector<Claim> evaluateClaims(const StudyData& study)
 {
+    degreesOfFreedom = study.errorBlocks - 1.0;
     std::vector<Claim> out;
     rateIndependence(study, out);
     zerothLaw(study, out);
@@ -697,8 +705,10 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
     }
     md << "# What the paper claims and what we find (study `" << studyName << "`)\n\n"
        << "Written by study_report from the study's result files. Errors are standard errors; every verdict is a test at "
-          "95% confidence, named in its row, against Student's t with 7 degrees of freedom (shear_md's D_z and χ_z errors "
-          "come from at most 8 time blocks); a number with a relative error above 50% decides nothing (inconclusive). "
+          "95% confidence, named in its row, against Student's t with "
+       << study.errorBlocks - 1
+       << " degrees of freedom (the fewest time blocks behind the study's D_z and χ_z errors, less one; 8 blocks, shear_md's "
+          "most, where the runs do not record error_blocks); a number with a relative error above 50% decides nothing (inconclusive). "
           "A probe run counts only in linear response: D_z under the probe within "
        << static_cast<int>(100 * kLinearTolerance)
        << "% of D_z without it (the same seed), known to better than that; and a grid point counts only where D_z is a "

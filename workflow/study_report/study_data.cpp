@@ -80,10 +80,18 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     };
     std::map<Key, Runs> runs;
     std::vector<Key> order;
+    bool sawBlocks = false;
     for (const ManifestEntry& e : manifest) {
         if (e.kind != "shear") continue;
         const Key key{e.friction, e.phi, e.rate};
         const ResultFile f = open(e.path);
+        // Runs too short for two blocks (0: fit errors only) have no error to test with; the rest
+        // set the degrees of freedom of every test.
+        if (f.has("/results/all/error_blocks")) {
+            const int blocks = static_cast<int>(f.scalar("/results/all/error_blocks").value);
+            if (blocks >= 2 && (!sawBlocks || blocks < s.errorBlocks)) s.errorBlocks = blocks;
+            sawBlocks = sawBlocks || blocks >= 2;
+        }
         if (!runs.count(key)) order.push_back(key);
         Runs& r = runs[key];
         const std::string label = " (seed " + e.seed + ")";

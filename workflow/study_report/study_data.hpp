@@ -86,6 +86,7 @@ struct Fitted {
 };
 
 struct StudyData {
+    int errorBlocks = 8;              ///< the fewest time blocks behind a grid run's errors (8 where runs predate error_blocks)
     std::vector<GridPoint> grid;
     std::vector<FlowFit> flows;
     std::vector<Scan> scans;
