@@ -2,10 +2,10 @@
 /// The paper's claims against the study's numbers (physics.md §1.4 lists them with the runs they
 /// come from). Every verdict is a test at 95% confidence against Student's t whose degrees of
 /// freedom are the fewest time blocks behind the study's D_z and χ_z errors, less one (7 for
-/// shear_md's 8 blocks). A number too noisy to
-/// decide (relative error above 50%, or fewer than three resolved rates for a slope) makes the row
-/// inconclusive rather than "compatible"; so does a mobility without a probe run in linear
-/// response. Holm's correction over every tested row gives the adjusted verdicts.
+/// shear_md's 8 blocks). A number too noisy to decide (relative error above 50%, or fewer than
+/// three resolved rates for a slope) makes the row inconclusive rather than "compatible"; so does
+/// a mobility without a probe run in linear response, or a D_z that is not a long-time slope.
+/// Holm's correction over every tested row gives the adjusted verdicts.
 #include "claims.hpp"
 
 #include "core/types.hpp"
