@@ -26,9 +26,12 @@ namespace {
 
 constexpr double kResolved = 0.5;      ///< largest relative error of a number that counts
 constexpr double kAlpha = 0.05;        ///< every test's level
-/// The degrees of freedom of every test: the fewest time blocks behind the study's D_z and χ_z
-/// errors, less one (StudyData::errorBlocks). Set by evaluateClaims for the table it makes.
+/// The degrees of freedom of the test at hand, set by evaluateClaims for each group of claims: the
+/// Einstein route's (D_z, χ_z, T_eff) from the fewest MSD time blocks of the study less one
+/// (StudyData::errorBlocks); the block averages of T_K, σ_xy and P from their own blocks, at least
+/// 8 of a tenth of the samples each (kObservableBlocks).
 double degreesOfFreedom = 7.0;
+constexpr int kObservableBlocks = 8;
 
 /// Two-sided and one-sided 95% critical values of t (2.36 and 1.89 at 7 degrees of freedom).
 double tTwoSided() { return gsl_cdf_tdist_Pinv(1.0 - kAlpha / 2.0, degreesOfFreedom); }
@@ -254,13 +257,18 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
 void zerothLaw(const StudyData& s, std::vector<Claim>& out)
 {
     double chi2 = 0.0, sumW = 0.0, sumRatio = 0.0;
+    std::vector<double> ratios;
     int k = 0;
     std::string points;
     for (const GridPoint& p : s.grid) {
         if (subDiffusive(p) || !resolved(p.effectiveLarge) || !resolved(p.effectiveSmall)) continue;
-        const double z = (p.effectiveLarge.value - p.effectiveSmall.value) / std::hypot(p.effectiveLarge.error, p.effectiveSmall.error);
+        // Each difference is a t with the Einstein route's degrees of freedom: its normal quantile
+        // enters χ², so that errors from a few blocks do not make χ² anti-conservative.
+        const double t = (p.effectiveLarge.value - p.effectiveSmall.value) / std::hypot(p.effectiveLarge.error, p.effectiveSmall.error);
+        const double z = gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(t, degreesOfFreedom));
         chi2 += z * z;
         const Measured r = ratioOf(p.effectiveLarge, p.effectiveSmall);
+        ratios.push_back(r.value);
         sumW += 1.0 / (r.error * r.error);
         sumRatio += r.value / (r.error * r.error);
         ++k;
@@ -273,10 +281,15 @@ void zerothLaw(const StudyData& s, std::vector<Claim>& out)
         c.verdict = "inconclusive";
         c.statistic = "no grid point has both species' T_eff resolved (relative error below 50%, from probe runs in linear response)";
     } else {
-        c.ours = "T_eff,l/T_eff,s = " + withError(sumRatio / sumW, 1.0 / std::sqrt(sumW)) + " (weighted over " + std::to_string(k) + " points)";
+        // The median beside the inverse-variance mean: errors from a few blocks make the weights noisy,
+        // and a ratio's weight grows as it falls, so the weighted mean leans low.
+        std::sort(ratios.begin(), ratios.end());
+        const double median = k % 2 ? ratios[k / 2] : 0.5 * (ratios[k / 2 - 1] + ratios[k / 2]);
+        c.ours = "T_eff,l/T_eff,s: median " + number(median) + " over " + std::to_string(k) + " points (inverse-variance mean " +
+                 withError(sumRatio / sumW, 1.0 / std::sqrt(sumW)) + ")";
         c.pValue = gsl_cdf_chisq_Q(chi2, k);
-        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points (probe runs in linear "
-                      "response only), p = " + number(c.pValue, 2);
+        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points (each a t with " +
+                      dofText() + " mapped to its normal quantile; probe runs in linear response only), p = " + number(c.pValue, 2);
         c.verdict = c.pValue >= kAlpha ? "reproduced" : "refuted";
     }
     out.push_back(c);
@@ -603,7 +616,10 @@ void isfAgreement(const StudyData& s, std::vector<Claim>& out)
         out.push_back(missing(claim, "T_eff(ISF) = T_eff(Einstein)", "no ISF run"));
         return;
     }
+    const double gridDegreesOfFreedom = degreesOfFreedom;
     for (const IsfRun& r : s.isf) {
+        // The ISF run's own errors: its time blocks, not the grid's fewest.
+        degreesOfFreedom = r.errorBlocks - 1.0;
         Claim c{claim, "T_eff(ISF) = T_eff(Einstein)", "ISF " + withError(r.isfTemperature) + ", Einstein " + withError(r.einsteinTemperature),
                 r.friction + " φ = " + r.phi + ", r = " + r.rate, "", "", NAN, ""};
         if (!resolved(r.isfTemperature) || !resolved(r.einsteinTemperature)) {
@@ -618,6 +634,7 @@ void isfAgreement(const StudyData& s, std::vector<Claim>& out)
         }
         out.push_back(c);
     }
+    degreesOfFreedom = gridDegreesOfFreedom;
 }
 
 void edwards(const StudyData& s, std::vector<Claim>& out)
@@ -666,8 +683,8 @@ void adjustForMultipleTests(std::vector<Claim>& claims)
 
 std::vector<Claim> evaluateClaims(const StudyData& study)
 {
-    degreesOfFreedom = study.errorBlocks - 1.0;
     std::vector<Claim> out;
+    degreesOfFreedom = study.errorBlocks - 1.0; // the Einstein route
     rateIndependence(study, out);
     zerothLaw(study, out);
     speciesRatio(study, out, "D_s/D_l ≈ 1.23", "1.233 (frictional φ = 0.7251, γ̇ = 1e-2)", 1.233, "frictional", "0.7251", true,
@@ -675,6 +692,7 @@ std::vector<Claim> evaluateClaims(const StudyData& study)
     speciesRatio(study, out, "χ_s/χ_l ≈ 1.27", "1.27 (frictionless φ = 0.6104, γ̇ = 5e-6)", 1.27, "frictionless", "0.6104", false,
                  &GridPoint::mobilitySmall, &GridPoint::mobilityLarge, true);
     reducedDiffusion(study, out);
+    degreesOfFreedom = kObservableBlocks - 1.0; // block averages of T_K, σ_xy, P
     kineticExponents(study, out);
     viscosityTrend(study, out);
     yieldStress(study, out);
@@ -707,8 +725,9 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
        << "Written by study_report from the study's result files. Errors are standard errors; every verdict is a test at "
           "95% confidence, named in its row, against Student's t with "
        << study.errorBlocks - 1
-       << " degrees of freedom (the fewest time blocks behind the study's D_z and χ_z errors, less one; 8 blocks, shear_md's "
-          "most, where the runs do not record error_blocks); a number with a relative error above 50% decides nothing (inconclusive). "
+       << " degrees of freedom for D_z, χ_z and T_eff (the fewest time blocks behind the study's errors of the Einstein "
+          "route, less one; 8 blocks, shear_md's most, where the runs do not record error_blocks), the ISF run's own, and "
+       << kObservableBlocks - 1 << " for the block averages of T_K, σ_xy and P; a number with a relative error above 50% decides nothing (inconclusive). "
           "A probe run counts only in linear response: D_z under the probe within "
        << static_cast<int>(100 * kLinearTolerance)
        << "% of D_z without it (the same seed), known to better than that; and a grid point counts only where D_z is a "

@@ -61,6 +61,7 @@ struct IsfRun {
     std::string friction, phi, rate, path;
     std::vector<double> selfScattering, chiK, chiKError;
     Measured isfTemperature, einsteinTemperature; ///< T_eff_isf, T_eff_switch_on (all) [J]
+    int errorBlocks = 8;                          ///< time blocks behind its D_z (error_blocks; 8 when not recorded)
 };
 
 /// The parametric MSD-AD curves of one forced run, per species.
