@@ -2,8 +2,7 @@
 # probes scaled by the sheared pressure, a discarded start-up, a fit window of fixed strain.
 # Four phi across jamming, both frictions, four rates over 2 decades of inertial number
 # (I = 1e-3 ... 1e-1), the unperturbed run and two probe forces at each point (T_eff = D/chi),
-# N = 500. Not yet rerun: docs/claims/ holds the first protocol's runs (strains 0.5-4, r from 3e-5,
-# no discard, probes scaled by the prepared pressure) under the audited tests. The frictional packings are made frictionless and friction is switched on for the
+# N = 500. The frictional packings are made frictionless and friction is switched on for the
 # shear (prepare_friction: "0"), so the frictional states below frictional jamming exist and
 # 0.6318 can shear-jam.
 # Run: snakemake --profile workflow/profiles/local --configfile data/studies/claims.yaml
@@ -14,7 +13,7 @@ seeds: ["1"]
 
 grid:
   friction: [frictional, frictionless]
-  phi: ["0.6318", "0.6428", "0.6623", "0.7251"]
+  phi: ["0.6104", "0.6318", "0.6428", "0.6623", "0.7251"]   # 0.6104: the paper's chi_s/chi_l point
   # the paper's r; I = 10 r. The first study's r = 3e-5 (strain 0.5) is dropped: with the start-up
   # discarded and a diffusive window it would cost 3x the rest of the grid together (issue 25:
   # drop grid points rather than shorten runs); 3e-4 keeps four rates for Herschel-Bulkley.
@@ -23,11 +22,16 @@ grid:
   particles: 500
   prepare_friction: "0"
   discard_strain: 1          # the start-up, not measured (the paper averages in the steady state)
-  strain: 5                  # 1 discarded + 4 measured at every rate
-  max_lag_strain: 0.5        # the MSD fit window [0.25, 0.5] of strain: MSD_z ~ 0.01-0.03 d_L^2 at its start
+  # 1 discarded + 4 (frictionless) or 8 (frictional) measured at every rate, each at least 4 time
+  # blocks of twice the longest lag. The frictional MSD grows slower: with the window [0.25, 0.5]
+  # 12 of 16 frictional points started it at MSD_z = 0.007-0.0099 d_L^2, short of 0.01 (the
+  # audited study of ecd9816), so theirs is [0.5, 1].
+  strain: {frictional: 9, frictionless: 5}
+  max_lag_strain: {frictional: 1, frictionless: 0.5}   # the MSD fit window [max/2, max] of strain
   samples: 4000
   reference_pressure: 1.0e+7 # [Pa] sets rates and forces of unjammed (P = 0) packings
 
+# the forces of the scan, ISF and relaxation points are scaled by the grid's unperturbed run there
 scan:
   points: [{friction: frictional, phi: "0.6623", rate: "1e-3"}, {friction: frictionless, phi: "0.7251", rate: "1e-3"}]
   forces: ["0.003", "0.01", "0.03", "0.1"]
@@ -40,6 +44,19 @@ isf:
   switch_on_force: "0.03"
   isf_force: "0.03"
   realisations: 10
+  strain: {frictional: 9, frictionless: 5}   # the grid's discard and lag window (F_s fell only to 0.81 over strain 0.125)
+  samples: 4000
+
+# A second damping model: the unperturbed runs at every rate with zeta = 0.05
+# instead of the scenes' 0.2, for the T_K exponents' sensitivity to the damping.
+damping:
+  points: [{friction: frictional, phi: "0.6623"}, {friction: frictionless, phi: "0.7251"}]
+  damping_ratio: "0.05"
+
+# The paper's test of "no yield stress": stop the shear and let the packing relax. The unjammed
+# frictionless 0.6428 against the jammed 0.6623, at the slowest rate, sheared past the start-up.
+relax:
+  points: [{friction: frictionless, phi: "0.6428", rate: "1e-4"}, {friction: frictionless, phi: "0.6623", rate: "1e-4"}]
   strain: 2
   samples: 1000
 

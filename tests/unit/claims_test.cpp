@@ -5,7 +5,10 @@
 // fluid) refutes shear-jamming and a rate-independent one reproduces it; a mobility whose probes
 // change D_z decides nothing; T_K exponents are tested in their own regime, the viscosity's as a
 // trend, the yield stress by the plateau of σ_xy; Holm's correction keeps a strong refutation and
-// drops a marginal one; a D_z that is not a long-time slope decides nothing.
+// drops a marginal one; a D_z that is not a long-time slope decides nothing; the T_K rows report
+// a second damping ratio's change of their exponent, and the jammed range skips a fluid state;
+// the relaxation after the shear stops decides "no yield stress"; correlated block means widen
+// an error by the AR(1) factor.
 #include "claims.hpp"
 #include "study_data.hpp"
 
@@ -284,6 +287,79 @@ TEST(Claims, TheDegreesOfFreedomComeFromTheFewestErrorBlocks)
     const auto row = rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0);
     EXPECT_EQ(row.verdict, "reproduced") << row.statistic;
     EXPECT_NE(row.statistic.find("3 dof"), std::string::npos) << row.statistic;
+}
+
+TEST(Claims, TheKineticRowsCarryTheDampingsChangeOfTheirExponent)
+{
+    // the second damping ratio's T_K: 0.3 steeper in both regimes at φ = 0.6623 (all four rates)
+    study::StudyData s = kineticGrid(0.8, 1.26, 1.0);
+    const study::StudyData steeper = kineticGrid(1.1, 1.56, 1.0);
+    for (const auto& p : steeper.grid)
+        if (p.phi == "0.6623") s.damping.push_back({p.friction, p.phi, p.rate, "0.05", p.shearRate, p.kineticAll});
+    const auto rows = study::evaluateClaims(s);
+    for (const auto& c : rowsOf(rows, "T_K ∝ γ̇^1.26")) {
+        const bool here = c.runs.find("0.6623") != std::string::npos;
+        EXPECT_NE(c.statistic.find(here ? "at ζ = 0.05: 1.56" : "not run at this φ; at φ = 0.6623 at ζ = 0.05: 1.56"), std::string::npos)
+            << c.statistic;
+        EXPECT_NE(c.statistic.find("a change of 0.3"), std::string::npos) << c.statistic;
+    }
+    for (const auto& c : rowsOf(rows, "T_K exponent 0.61-1.01")) EXPECT_NE(c.statistic.find("a change of 0.3"), std::string::npos) << c.statistic;
+    // without damping runs the rows say it was not measured
+    for (const auto& c : rowsOf(study::evaluateClaims(kineticGrid(0.8, 1.26, 1.0)), "T_K"))
+        EXPECT_NE(c.statistic.find("not measured"), std::string::npos) << c.statistic;
+}
+
+TEST(Claims, TheJammedRangeOfTKIsNotAppliedToAFluidState)
+{
+    // P ∝ γ̇² (Bagnold): a fluid under shear, so the jammed states' range does not apply
+    study::StudyData s = kineticGrid(0.8, 1.26, 1.0);
+    for (auto& p : s.grid) p.pressure = m(1e7 * std::pow(p.shearRate.value / 1e3, p.phi == "0.6428" ? 2.0 : 0.0), 0.02, "Pa");
+    for (const auto& c : rowsOf(study::evaluateClaims(s), "T_K exponent 0.61-1.01")) {
+        const bool fluid = c.runs.find("0.6428") != std::string::npos;
+        EXPECT_EQ(c.verdict, fluid ? "not applicable" : "reproduced") << c.runs << " " << c.statistic;
+        EXPECT_TRUE(std::isnan(c.pValue) || !fluid);
+    }
+}
+
+TEST(Claims, TheRelaxationAfterTheShearStopsDecidesNoYieldStress)
+{
+    const char* claim = "frictionless φ = 0.6428: σ_xy relaxes to 0";
+    const auto with = [&](double relaxedStress, bool unjammed, bool converged) {
+        study::StudyData s = stressGrid("frictionless", "0.6428", 1.0);
+        study::Relaxation x{"frictionless", "0.6428", "1e-4", m(2e5, 0.05, "Pa"), m(2e6, 0.05, "Pa"),
+                            {relaxedStress, 0.0, "Pa", ""}, {unjammed ? 0.0 : 1e5, 0.0, "Pa", ""}, unjammed, converged, 1e-3};
+        s.relaxations.push_back(x);
+        s.relaxations.push_back({"frictionless", "0.6623", "1e-4", m(2e6, 0.05, "Pa"), m(3e7, 0.05, "Pa"), {3e5, 0.0, "Pa", ""},
+                                 {2e7, 0.0, "Pa", ""}, false, true, 1e-3});
+        return rowsOf(study::evaluateClaims(s), claim);
+    };
+    const auto unjammed = with(0.0, true, true);
+    ASSERT_EQ(unjammed.size(), 1u);
+    EXPECT_EQ(unjammed[0].verdict, "reproduced") << unjammed[0].statistic;
+    EXPECT_NE(unjammed[0].statistic.find("control, frictionless φ = 0.6623"), std::string::npos) << unjammed[0].statistic;
+    EXPECT_TRUE(std::isnan(unjammed[0].pValue)); // one packing: no test to count
+    EXPECT_EQ(with(1e3, false, true).at(0).verdict, "reproduced");   // 0.5% of the sheared stress is left
+    EXPECT_EQ(with(3e4, false, true).at(0).verdict, "refuted");      // 15% left, stationary: a residual stress
+    EXPECT_EQ(with(3e4, false, false).at(0).verdict, "inconclusive"); // not stationary
+    // no relaxation run: the row says so
+    const auto none = rowsOf(study::evaluateClaims(stressGrid("frictionless", "0.6428", 1.0)), claim);
+    ASSERT_EQ(none.size(), 1u);
+    EXPECT_EQ(none[0].verdict, "inconclusive");
+}
+
+TEST(Claims, CorrelatedBlockMeansWidenTheErrorByTheAr1Factor)
+{
+    const study::Measured x{1.0, 0.1, "J", ""};
+    std::string note;
+    // r1 = 0.8 of 9 blocks (standard error 1/3): significant, error x sqrt(1.8/0.2) = 3
+    EXPECT_NEAR(study::widenForCorrelatedBlocks(x, {0.8, 1.0 / 3.0, "1", ""}, note).error, 0.3, 1e-12);
+    EXPECT_NE(note.find("of 9 blocks"), std::string::npos) << note;
+    // r1 = 0.3 of 9 blocks: within 1.645/3 = 0.55 of 0, the error stands; so does a negative r1
+    note.clear();
+    EXPECT_EQ(study::widenForCorrelatedBlocks(x, {0.3, 1.0 / 3.0, "1", ""}, note).error, 0.1);
+    EXPECT_EQ(study::widenForCorrelatedBlocks(x, {-0.8, 1.0 / 3.0, "1", ""}, note).error, 0.1);
+    EXPECT_EQ(study::widenForCorrelatedBlocks(x, {NAN, NAN, "1", ""}, note).error, 0.1);
+    EXPECT_TRUE(note.empty());
 }
 
 TEST(Claims, HolmKeepsAStrongRefutationAndDropsAMarginalOne)

@@ -24,16 +24,23 @@ GRID_KEYS = {
     "anneal": {"schedules"},
     "compare": {"anneal", "anneal_shorter", "target_strain", "target_seeds", "discard", "bootstrap"},
     "report": {"parametric"},
+    "damping": {"points", "damping_ratio"},
+    "relax": {"points", "strain", "samples"},
 }
+# Sections a grid study may leave out: the claims they feed then say they were not run.
+OPTIONAL_SECTIONS = {"damping", "relax"}
 REQUIRED_KEYS = {"grid": {"friction", "phi", "rate", "force", "strain", "samples", "reference_pressure"},
                  "scan": {"forces", "realisations", "strain", "samples"},
                  "isf": {"switch_on_force", "isf_force", "realisations", "strain", "samples"},
                  "emulsion": {"scene", "rate", "probe_force", "strain", "samples"},
-                 "anneal": {"schedules"}, "compare": {"anneal", "discard", "bootstrap"}, "report": {"parametric"}}
+                 "anneal": {"schedules"}, "compare": {"anneal", "discard", "bootstrap"}, "report": {"parametric"},
+                 "damping": {"points", "damping_ratio"}, "relax": {"points", "strain"}}
 TOP_KEYS = set(GRID_KEYS) | {"study", "results", "build", "seeds", "cost", "group_below_minutes", "ergodicity"}
 for key in set(config) - TOP_KEYS:
     config_error(f"unknown key '{key}'; allowed: {', '.join(sorted(TOP_KEYS))}")
 for section, keys in GRID_KEYS.items():
+    if section in OPTIONAL_SECTIONS and section not in config:
+        continue
     if not isinstance(config.get(section), dict):
         config_error(f"a grid study needs the section '{section}' (keys: {', '.join(sorted(keys))})")
     unknown = set(config[section]) - keys
@@ -75,8 +82,21 @@ def points(section, key):
     return [(q["friction"], str(q["phi"]), str(q["rate"])) for q in chosen]
 
 
-def strain_of(section, rate):
-    s = section["strain"]
+def by_friction(value, friction, key):
+    """A grid value given per friction ({frictional: x, frictionless: y}) or for both."""
+    if isinstance(value, dict) and set(value) & {"frictional", "frictionless"}:
+        if friction not in value:
+            config_error(f"'{key}' gives no value for {friction}")
+        return value[friction]
+    return value
+
+
+def strain_of(section, rate, friction=None, key="strain"):
+    """A section's strain (or another strain key): one number, a map rate -> strain, or either
+    of those per friction."""
+    s = section[key] if key in section else 0
+    if friction is not None:
+        s = by_friction(s, friction, key)
     return float(s[rate]) if isinstance(s, dict) else float(s)
 
 
@@ -109,15 +129,18 @@ P_REF = G["reference_pressure"]
 # The start-up transient every grid run discards (shear_md measure.discard-strain): the paper
 # averages in the steady state only. Each rate's strain must leave a measured part after it.
 DISCARD = float(G.get("discard_strain", 0))
-for r in RATE:
-    if strain_of(G, r) <= DISCARD:
-        config_error(f"grid.strain for rate {r} is {strain_of(G, r)}, not above grid.discard_strain = {DISCARD}")
+for f in FRICTION:
+    for r in RATE:
+        if strain_of(G, r, f) <= DISCARD:
+            config_error(f"grid.strain for {f} rate {r} is {strain_of(G, r, f)}, not above grid.discard_strain = {DISCARD}")
 
 
-# The longest lag of the MSD and AD as a strain (grid.max_lag_strain; 0: a sixteenth of the
-# measured run): the fit window must reach the diffusive regime at every rate, which a window
-# proportional to the run cannot promise when the strains differ.
-MAX_LAG_STRAIN = float(G.get("max_lag_strain", 0))
+# The longest lag of the MSD and AD as a strain (grid.max_lag_strain, one number or one per
+# friction; 0: a sixteenth of the measured run): the fit window must reach the diffusive regime at
+# every rate, which a window proportional to the run cannot promise when the strains differ.
+def max_lag_option(friction, rate):
+    lag = strain_of(G, rate, friction, "max_lag_strain")
+    return f"--measure.max-lag lagstrain:{lag}" if lag > 0 else ""
 
 
 def charge_seed(seed, force):
@@ -164,28 +187,44 @@ rule shear:
     output: f"{R}/shear/{{friction}}/phi{{phi}}/r{{rate}}/F{{force}}_s{{seed}}.h5"
     log: f"{R}/logs/shear/{{friction}}_phi{{phi}}_r{{rate}}_F{{force}}_s{{seed}}.log"
     params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
-            strain=lambda w: strain_of(G, w.rate), samples=G["samples"],
+            strain=lambda w: strain_of(G, w.rate, w.friction), samples=G["samples"],
             inertial=lambda w: inertial(w.rate), discard=DISCARD,
-            max_lag=f"--measure.max-lag lagstrain:{MAX_LAG_STRAIN}" if MAX_LAG_STRAIN > 0 else "",
+            max_lag=lambda w: max_lag_option(w.friction, w.rate),
             sheared=lambda w, input: f"--sheared {input.unperturbed}" if input.unperturbed else "",
             probe=lambda w: "" if float(w.force) == 0 else
                 f"--measure.probe-force Pd2:{w.force} --measure.charge-seed {charge_seed(w.seed, w.force)}"
     threads: 1
-    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID),
+    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate, w.friction), N_GRID),
                mem_mb=memory(N_GRID)
-    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate), N_GRID))
+    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate, w.friction), N_GRID))
     shell: "{RUN_POINT} {params.sheared} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
            "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
            "--output.samples {params.samples} --measure.msd 1 --measure.discard-strain {params.discard} {params.max_lag} "
            "{params.probe} > {log} 2>&1"
+
+def in_grid(section, name):
+    """A scan, ISF or relaxation point scales its forces by the sheared pressure of the grid's
+    unperturbed run at that point, so the point must be one of the grid's."""
+    for (f, p, r) in points(section, "points"):
+        if f not in FRICTION or p not in PHI or r not in RATE:
+            config_error(f"{name}.points holds friction={f}, phi={p}, rate={r}, which is not a point of the grid "
+                         f"(its forces are scaled by the grid's unperturbed run there)")
+in_grid(SCAN, "scan")
+in_grid(ISF, "isf")
+
+
+def grid_unperturbed(w):
+    """The grid's unperturbed run at a point: its sheared pressure scales a scan's or ISF run's forces."""
+    return f"{R}/shear/{w.friction}/phi{w.phi}/r{w.rate}/F0_s{w.seed}.h5"
 
 def scan_replica_strain(rate):
     # each force runs its realisations over the scan lag (a sixteenth of the run by default)
     return len(SCAN["forces"]) * SCAN["realisations"] * strain_of(SCAN, rate) / 16.0
 
 rule scan:
-    # the linear-response scan: R(t)/f = AD/f for several forces from the same origins
-    input: prep=rules.prepare.output
+    # the linear-response scan: R(t)/f = AD/f for several forces from the same origins, the forces
+    # in units of the sheared pressure P_shear d_L^2 (P_shear from the grid's unperturbed run)
+    input: prep=rules.prepare.output, unperturbed=grid_unperturbed
     output: f"{R}/scan/{{friction}}/phi{{phi}}/r{{rate}}_s{{seed}}.h5"
     log: f"{R}/logs/scan/{{friction}}_phi{{phi}}_r{{rate}}_s{{seed}}.log"
     params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
@@ -196,34 +235,98 @@ rule scan:
     resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(SCAN, w.rate), N_GRID, scan_replica_strain(w.rate)),
                mem_mb=memory(N_GRID, len(SCAN["forces"]) * SCAN["realisations"])
     group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(SCAN, w.rate), N_GRID, scan_replica_strain(w.rate)))
-    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+    shell: "{RUN_POINT} --sheared {input.unperturbed} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
            "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
            "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
            "--measure.scan-forces {params.forces} --measure.scan-realisations {params.realisations} > {log} 2>&1"
 
-def isf_replica_strain(rate):
-    # switch-on and ISF realisations, each over the longest lag (a sixteenth of the run)
-    return 2 * ISF["realisations"] * strain_of(ISF, rate) / 16.0
+def isf_minutes(w):
+    # switch-on and ISF realisations, each over the longest lag (the grid's, or a sixteenth of the run)
+    strain = strain_of(ISF, w.rate, w.friction)
+    lag = strain_of(G, w.rate, w.friction, "max_lag_strain") or strain / 16.0
+    return minutes(w.friction, w.phi, w.rate, strain, N_GRID, 2 * ISF["realisations"] * lag)
 
 rule isf:
     # an unperturbed main run with switch-on mobility replicas (Einstein T_eff at all lags) and
-    # ISF replicas (F_s, chi_k): the ISF parametric plot against the Einstein T_eff
-    input: prep=rules.prepare.output
+    # ISF replicas (F_s, chi_k): the ISF parametric plot against the Einstein T_eff; forces in units
+    # of the sheared pressure (the grid's unperturbed run at this point), the grid's start-up
+    # discarded and its lag window, so that F_s decays as far as the grid's MSD window reaches
+    input: prep=rules.prepare.output, unperturbed=grid_unperturbed
     output: f"{R}/isf/{{friction}}/phi{{phi}}/r{{rate}}_s{{seed}}.h5"
     log: f"{R}/logs/isf/{{friction}}_phi{{phi}}_r{{rate}}_s{{seed}}.log"
     params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
-            strain=lambda w: strain_of(ISF, w.rate), samples=ISF["samples"],
+            strain=lambda w: strain_of(ISF, w.rate, w.friction), samples=ISF["samples"],
             inertial=lambda w: inertial(w.rate), switch_on=f"Pd2:{ISF['switch_on_force']}",
-            isf=f"Pd2:{ISF['isf_force']}", realisations=ISF["realisations"]
+            isf=f"Pd2:{ISF['isf_force']}", realisations=ISF["realisations"], discard=DISCARD,
+            max_lag=lambda w: max_lag_option(w.friction, w.rate)
     threads: 1
-    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(ISF, w.rate), N_GRID, isf_replica_strain(w.rate)),
-               mem_mb=memory(N_GRID, 2 * ISF["realisations"])
-    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(ISF, w.rate), N_GRID, isf_replica_strain(w.rate)))
-    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+    resources: runtime=lambda w: isf_minutes(w), mem_mb=memory(N_GRID, 2 * ISF["realisations"])
+    group: lambda w: short(isf_minutes(w))
+    shell: "{RUN_POINT} --sheared {input.unperturbed} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
            "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
            "--output.samples {params.samples} --measure.msd 1 --measure.charge-seed {wildcards.seed} "
-           "--measure.switch-on-force {params.switch_on} --measure.switch-on-realisations {params.realisations} "
+           "--measure.discard-strain {params.discard} {params.max_lag} --measure.switch-on-force {params.switch_on} --measure.switch-on-realisations {params.realisations} "
            "--measure.isf-force {params.isf} --measure.isf-realisations {params.realisations} > {log} 2>&1"
+
+# A second damping model (section `damping`, optional): the unperturbed run at every grid rate with
+# another damping ratio, for the T_K exponents' sensitivity to the damping the paper leaves open.
+DAMP = config.get("damping", {})
+DAMP_POINTS = [(q["friction"], str(q["phi"])) for q in DAMP.get("points", [])]
+DAMP_ZETA = str(DAMP.get("damping_ratio", ""))
+for (f, p) in DAMP_POINTS:
+    if f not in FRICTION or p not in PHI:
+        config_error(f"damping.points holds friction={f}, phi={p}, which is not a (friction, phi) of the grid")
+if DAMP_POINTS and not (0 <= float(DAMP_ZETA) < 1):
+    config_error(f"damping.damping_ratio = {DAMP_ZETA}; allowed: a number in [0, 1) (the normal damping ratio zeta)")
+DAMPING = [f"{R}/damping/{f}/phi{p}/r{r}/zeta{DAMP_ZETA}_s{s}.h5" for (f, p) in DAMP_POINTS for r in RATE for s in SEED]
+
+rule damping:
+    # as the grid's unperturbed run (same packing, rate, strain, discard, window), another zeta
+    input: prep=rules.prepare.output
+    output: f"{R}/damping/{{friction}}/phi{{phi}}/r{{rate}}/zeta{{zeta}}_s{{seed}}.h5"
+    log: f"{R}/logs/damping/{{friction}}_phi{{phi}}_r{{rate}}_zeta{{zeta}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
+            strain=lambda w: strain_of(G, w.rate, w.friction), samples=G["samples"],
+            inertial=lambda w: inertial(w.rate), discard=DISCARD, max_lag=lambda w: max_lag_option(w.friction, w.rate)
+    threads: 1
+    resources: runtime=lambda w: minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate, w.friction), N_GRID),
+               mem_mb=memory(N_GRID)
+    group: lambda w: short(minutes(w.friction, w.phi, w.rate, strain_of(G, w.rate, w.friction), N_GRID))
+    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+           "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
+           "--output.samples {params.samples} --measure.msd 1 --measure.discard-strain {params.discard} {params.max_lag} "
+           "--contact.damping-ratio {wildcards.zeta} > {log} 2>&1"
+
+# The relaxation after the shear stops (section `relax`, optional): sheared into its steady state
+# (past grid.discard_strain), then the shear is stopped and the packing relaxed at fixed volume
+# (shear_md shear.relax-after): a packing without a yield stress loses its shear stress.
+RELAX = config.get("relax", {})
+if RELAX:
+    in_grid(RELAX, "relax")
+    for (f, p, r) in points(RELAX, "points"):
+        if strain_of(RELAX, r, f) <= DISCARD:
+            config_error(f"relax.strain is {strain_of(RELAX, r, f)}, not above grid.discard_strain = {DISCARD}")
+RELAXES = [f"{R}/relax/{f}/phi{p}/r{r}_s{s}.h5" for (f, p, r) in (points(RELAX, "points") if RELAX else []) for s in SEED]
+TARGETS += [*DAMPING, *RELAXES]
+
+def relax_minutes(w):
+    # the shear, then the relaxation, which costs at most what a preparation's does
+    return (minutes(w.friction, w.phi, w.rate, strain_of(RELAX, w.rate, w.friction), N_GRID)
+            + max(1, ceil(COST["safety"] * COST["prepare_s"] * N_GRID / 1000 / 60)))
+
+rule relax:
+    input: prep=rules.prepare.output
+    output: f"{R}/relax/{{friction}}/phi{{phi}}/r{{rate}}_s{{seed}}.h5"
+    log: f"{R}/logs/relax/{{friction}}_phi{{phi}}_r{{rate}}_s{{seed}}.log"
+    params: exe=SHEAR_MD, scene=lambda w: scene(w.friction, w.phi), particles=COUNT, pref=P_REF,
+            strain=lambda w: strain_of(RELAX, w.rate, w.friction), samples=RELAX.get("samples", 1000),
+            inertial=lambda w: inertial(w.rate), discard=DISCARD
+    threads: 1
+    # the relaxation itself costs at most prepare.max-relaxation-time, as a preparation's does
+    resources: runtime=lambda w: relax_minutes(w), mem_mb=memory(N_GRID)
+    shell: "{RUN_POINT} {output} {input.prep} {params.pref} -- {params.exe} --scene {params.scene} {params.particles} "
+           "--run.stages shear --packing.from {input.prep} rate:{params.inertial} --shear.strain {params.strain} "
+           "--output.samples {params.samples} --measure.discard-strain {params.discard} --shear.relax-after 1 > {log} 2>&1"
 
 rule flow_curves:
     # Herschel-Bulkley and the power laws over the unperturbed runs of one (friction, phi)
@@ -305,6 +408,13 @@ def manifest_lines():
     for (f, p, r) in points(ISF, "points"):
         for s in SEED:
             rows.append(("isf", f, p, r, "-", s, f"{R}/isf/{f}/phi{p}/r{r}_s{s}.h5"))
+    for (f, p) in DAMP_POINTS:  # the damping ratio in the force column
+        for r in RATE:
+            for s in SEED:
+                rows.append(("damping", f, p, r, DAMP_ZETA, s, f"{R}/damping/{f}/phi{p}/r{r}/zeta{DAMP_ZETA}_s{s}.h5"))
+    for (f, p, r) in (points(RELAX, "points") if RELAX else []):
+        for s in SEED:
+            rows.append(("relax", f, p, r, "-", s, f"{R}/relax/{f}/phi{p}/r{r}_s{s}.h5"))
     for r in EMU_RATE:
         for s in SEED:
             rows.append(("emulsion", "frictionless", "-", r, EMU["probe_force"], s, f"{R}/emulsion/shear_r{r}_s{s}.h5"))
@@ -313,7 +423,7 @@ def manifest_lines():
 
 rule report:
     # every figure and the table of fitted numbers, from the result files only
-    input: SHEAR, SCANS, ISFS, FLOWS, EMU_SHEAR, COMPARES
+    input: SHEAR, SCANS, ISFS, FLOWS, EMU_SHEAR, COMPARES, DAMPING, RELAXES
     output: directory(f"{R}/report")
     log: f"{R}/logs/report.log"
     params: exe=STUDY_REPORT, study=config["study"], manifest=manifest_lines(),

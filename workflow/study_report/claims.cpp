@@ -403,9 +403,88 @@ std::string ratesOf(const std::vector<const GridPoint*>& points)
     return out;
 }
 
+/// The damping runs of one (friction, φ) as grid points (rate and T_K only), slowest first.
+std::vector<GridPoint> dampingPoints(const StudyData& s, const std::string& friction, const std::string& phi, std::string& zeta)
+{
+    std::vector<GridPoint> out;
+    for (const DampingPoint& d : s.damping) {
+        if (d.friction != friction || d.phi != phi) continue;
+        GridPoint p;
+        p.friction = d.friction;
+        p.phi = d.phi;
+        p.rate = d.rate;
+        p.shearRate = d.shearRate;
+        p.kineticAll = d.kineticAll;
+        out.push_back(p);
+        zeta = d.dampingRatio;
+    }
+    std::sort(out.begin(), out.end(), [](const GridPoint& a, const GridPoint& b) { return a.shearRate.value < b.shearRate.value; });
+    return out;
+}
+
+/// T_K's exponent over the fastest two rates (`top`) or all but the fastest, at the scenes' damping
+/// and at the second damping ratio where it was run; with the damping's effect on it.
+struct KineticExponent {
+    Slope scene, second;
+    std::string zeta; ///< the second damping ratio ("" where not run)
+};
+
+KineticExponent kineticExponent(const StudyData& s, const std::string& friction, const std::string& phi, bool top)
+{
+    KineticExponent e;
+    const auto regime = [&](std::vector<const GridPoint*> points) {
+        if (points.size() < 3) return Slope{};
+        if (top) points.erase(points.begin(), points.end() - 2);
+        else points.pop_back();
+        return localSlope(points, &GridPoint::kineticAll);
+    };
+    e.scene = regime(byRate(s, friction, phi));
+    const std::vector<GridPoint> damped = dampingPoints(s, friction, phi, e.zeta);
+    std::vector<const GridPoint*> pointers;
+    for (const GridPoint& p : damped) pointers.push_back(&p);
+    e.second = regime(pointers);
+    return e;
+}
+
+/// What a T_K row says of the damping: the exponent at the second damping ratio and the change,
+/// at this φ or, where it was not run here, at the frictional φ where it was.
+std::string dampingSensitivity(const StudyData& s, const std::string& phi, bool top)
+{
+    const std::string model = "; the damping: normal-only viscous, ζ = 0.2 (the paper gives none); ";
+    const auto change = [](const KineticExponent& e) {
+        const double d = e.second.value - e.scene.value, err = std::hypot(e.second.error, e.scene.error);
+        return "at ζ = " + e.zeta + ": " + withError(e.second.value, e.second.error) + ", a change of " + withError(d, err) + " (" +
+               tText(d / err) + ")";
+    };
+    const KineticExponent here = kineticExponent(s, "frictional", phi, top);
+    if (!here.zeta.empty() && std::isfinite(here.second.error)) return model + change(here);
+    for (const std::string& other : phisOf(s, "frictional")) {
+        const KineticExponent e = kineticExponent(s, "frictional", other, top);
+        if (!e.zeta.empty() && std::isfinite(e.second.error)) return model + "not run at this φ; at φ = " + other + " " + change(e);
+    }
+    return model + "a second damping model not run, so its influence on this exponent is not measured";
+}
+
+/// Whether a state is jammed under shear: P stays finite as γ̇ falls (d ln P / d ln γ̇ below 1
+/// at 95%, one-sided) rather than following Bagnold (slope 2). "fluid" when significantly above 1,
+/// "" when undecided; `text` gets the slope.
+std::string shearState(const StudyData& s, const std::string& friction, const std::string& phi, std::string& text)
+{
+    std::string rates;
+    const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return p.pressure; }, rates);
+    text = "P not resolved at 3 rates";
+    if (slope.points < 3) return "";
+    const double t = (slope.value - 1.0) / slope.error;
+    text = "d ln P / d ln γ̇ = " + withError(slope.value, slope.error) + " over " + rates;
+    if (!std::isfinite(slope.error)) return "";
+    return t < -tOneSided() ? "jammed" : (t > tOneSided() ? "fluid" : "");
+}
+
 /// The paper's T_K claims are made for its frictional figure, each in its own regime: 1.26 "at high
 /// shear rates", where T_K no longer depends on φ; 0.61-1.01 "where the jammed states are", the low
-/// rates. Each is fitted over the rates of its regime only: a fit across a crossover measures neither.
+/// rates, and so only at states jammed under shear. Each is fitted over the rates of its regime
+/// only: a fit across a crossover measures neither. Each row says what a second damping ratio
+/// (section `damping` of the study) does to its exponent.
 void kineticExponents(const StudyData& s, std::vector<Claim>& out)
 {
     const std::vector<std::string> phis = phisOf(s, "frictional");
@@ -413,8 +492,6 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
         out.push_back(missing("T_K exponents with friction", "1.26 at high rates; 0.61-1.01 in jammed states", "no frictional run"));
         return;
     }
-    const std::string damping = "; T_K depends on the damping (normal-only viscous here; the paper gives none), whose "
-                                "influence on this exponent is not measured";
     // Is the top of the grid in the density-independent regime? T_K/(m (γ̇ d_L)²) at the fastest
     // rate across the frictional φ.
     double lowest = INFINITY, highest = 0.0;
@@ -432,35 +509,44 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
         if (points.size() < 3) continue;
         const std::vector<const GridPoint*> top(points.end() - 2, points.end()), low(points.begin(), points.end() - 1);
         {
-            const Slope e = localSlope(top, &GridPoint::kineticAll);
+            const Slope e = kineticExponent(s, "frictional", phi, true).scene;
             Claim c{"T_K ∝ γ̇^1.26 \"at high shear rates\" with friction", "1.26 (where T_K no longer depends on φ)",
                     std::isfinite(e.value) ? withError(e.value, e.error) : "—",
                     "frictional φ = " + phi + " (the two fastest rates, " + ratesOf(top) + ")", "", "", NAN, ""};
             if (!(spread <= 2.0)) {
                 c.verdict = "inconclusive";
                 c.statistic = "the grid does not reach the high-rate regime: at its fastest rate T_K/(γ̇ d_L)² still varies " +
-                              number(spread, 2) + "x across the frictional φ (at most 2x allowed)" + damping;
+                              number(spread, 2) + "x across the frictional φ (at most 2x allowed)";
             } else {
                 c.verdict = compare({e.value, e.error, "1", ""}, 1.26, std::isfinite(e.error) && e.error < 0.5, c.statistic, c.pValue);
-                c.statistic += damping;
             }
+            c.statistic += dampingSensitivity(s, phi, true);
             out.push_back(c);
         }
         {
-            const Slope e = localSlope(low, &GridPoint::kineticAll);
+            const Slope e = kineticExponent(s, "frictional", phi, false).scene;
+            std::string stateText;
+            const std::string state = shearState(s, "frictional", phi, stateText);
             Claim c{"T_K exponent 0.61-1.01 in the jammed states, with friction", "0.61-1.01 (density dependent)",
                     std::isfinite(e.value) ? withError(e.value, e.error) : "—",
                     "frictional φ = " + phi + " (all but the fastest rate, " + ratesOf(low) + ")", "", "", NAN, ""};
-            if (!(std::isfinite(e.error) && e.error < 0.5)) {
+            if (state == "fluid") {
+                c.verdict = "not applicable";
+                c.statistic = "not a jammed state under shear (" + stateText + ", above 1 at 95%, one-sided, " + dofText() +
+                              "): the paper's range is stated for the jammed states";
+            } else if (!(std::isfinite(e.error) && e.error < 0.5)) {
                 c.verdict = "inconclusive";
                 c.statistic = "not resolved: T_K with a relative error above 50% at a rate of the regime, or the exponent's error above 0.5";
             } else {
                 const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
                 c.pValue = std::min(1.0, 2.0 * oneSidedP(std::max(below, above)));
                 c.statistic = "distance below 0.61: " + number(below, 2) + " σ, above 1.01: " + number(above, 2) + " σ (95%: " +
-                              number(tTwoSided(), 3) + " σ, " + dofText() + ")" + damping;
+                              number(tTwoSided(), 3) + " σ, " + dofText() + ")" +
+                              (state == "jammed" ? "; jammed under shear: " + stateText
+                                                 : "; jammed under shear not established (" + stateText + "), tested as the others");
                 c.verdict = below > tTwoSided() || above > tTwoSided() ? "refuted" : "reproduced";
             }
+            c.statistic += dampingSensitivity(s, phi, false);
             out.push_back(c);
         }
     }
@@ -529,6 +615,54 @@ Plateau stressPlateau(const StudyData& s, const std::string& friction, const std
     return out;
 }
 
+/// A relaxed |σ_xy| below this fraction of the sheared one counts as relaxed to zero.
+constexpr double kResidualStress = 0.01;
+
+std::string relaxationText(const Relaxation& x)
+{
+    return "relaxed to P = " + number(x.relaxedPressure.value) + " Pa, σ_xy = " + number(x.relaxedStress.value) + " Pa (" +
+           number(x.relaxedStress.value / x.shearedStress.value, 2) + " of the sheared " + withError(x.shearedStress) + ") in " +
+           number(x.time, 3) + " s" + (x.unjammed ? ", unjammed" : "") + (x.converged ? "" : ", not stationary");
+}
+
+/// The paper's second sign of no yield stress: after the shear stops, σ_xy relaxes to zero. A
+/// packing that relaxes to a vanishing pressure (unjammed) or keeps less than kResidualStress of
+/// its sheared σ_xy has none; one that relaxes, stationary, to a finite P and σ_xy is a solid with
+/// a residual stress. The other relaxation runs are set beside it as controls. One packing: the
+/// outcome is a property of it, with no sampling error to test, so the row enters no count of
+/// tests (no p-value).
+Claim relaxationClaim(const StudyData& s, const std::string& friction, const std::string& phi)
+{
+    const std::string claim = "frictionless φ = " + phi + ": σ_xy relaxes to 0 after the shear stops (no yield stress)";
+    const std::string paper = "σ_xy → 0 after the shear stops";
+    const Relaxation* x = nullptr;
+    std::string controls;
+    for (const Relaxation& r : s.relaxations) {
+        if (r.friction == friction && r.phi == phi) x = &r;
+        else controls += "; control, " + r.friction + " φ = " + r.phi + " (r = " + r.rate + "): " + relaxationText(r);
+    }
+    if (!x) return missing(claim, paper, "no relaxation run at " + friction + " φ = " + phi + " (section relax of the study)");
+    Claim c{claim, paper, relaxationText(*x),
+            "relax, " + friction + " φ = " + phi + ": sheared at r = " + x->rate +
+                " past the start-up, then the shear stopped and the packing relaxed at fixed volume with the preparation's drag",
+            "", "", NAN, ""};
+    const bool vanished = x->unjammed || std::abs(x->relaxedStress.value) < kResidualStress * std::abs(x->shearedStress.value);
+    if (vanished) {
+        c.verdict = "reproduced";
+        c.statistic = x->unjammed ? "the pressure vanished (P < 1e-9 E*): unjammed at rest"
+                                  : "|σ_xy| below " + number(kResidualStress) + " of the sheared";
+    } else if (x->converged) {
+        c.verdict = "refuted";
+        c.statistic = "a stationary relaxed state with P > 0 and |σ_xy| above " + number(kResidualStress) +
+                      " of the sheared: a solid with a residual stress (one packing, N as in the grid)";
+    } else {
+        c.verdict = "inconclusive";
+        c.statistic = "the relaxation did not reach a stationary state within prepare.max-relaxation-time";
+    }
+    c.statistic += controls;
+    return c;
+}
+
 /// Yield stress: none at frictionless 0.6428; Herschel–Bulkley above jamming.
 void yieldStress(const StudyData& s, std::vector<Claim>& out)
 {
@@ -542,7 +676,7 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
             // The paper's evidence is the flow curve without a plateau and σ_xy relaxing to 0 after
             // the shear stops. We test the first; the second needs a relaxation run.
             Claim c{"frictionless φ = 0.6428 is \"not jammed under shear\": no yield stress",
-                    "no plateau of σ_xy; σ_xy → 0 after the shear stops",
+                    "no plateau of σ_xy (and σ_xy → 0 after the shear stops: the next row)",
                     plateau.text + (ok ? "; Herschel-Bulkley σ_0 = " + withError(y) : ""), "frictionless φ = 0.6428, the three slowest rates",
                     "", "", NAN, ""};
             if (plateau.verdict.empty()) {
@@ -553,8 +687,8 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
                 c.verdict = plateau.verdict == "no plateau" ? "reproduced" : "refuted";
                 c.statistic = "the flow curve's slow end: " + plateau.verdict;
             }
-            c.statistic += "; the relaxation after the shear stops is not run";
             out.push_back(c);
+            out.push_back(relaxationClaim(s, f.friction, f.phi));
         }
         if (std::stod(f.phi) >= 0.6623) {
             Claim c{"Herschel-Bulkley σ_xy = σ_0 + A γ̇^n above jamming", "a yield stress σ_0 > 0, seen as a plateau of σ_xy",
@@ -662,6 +796,55 @@ void edwards(const StudyData& s, std::vector<Claim>& out)
     }
 }
 
+/// The header's sentence on the block means behind the errors of T_K, σ_xy and P.
+std::string blockCheck(const StudyData& s)
+{
+    int checked = 0, total = 0;
+    std::string correlated;
+    for (const GridPoint& p : s.grid) {
+        ++total;
+        checked += p.blocksChecked;
+        for (const std::string& note : p.correlatedBlocks)
+            correlated += (correlated.empty() ? "" : "; ") + pointName(p) + ", " + note;
+    }
+    if (checked == 0) return "The block means behind the errors of T_K, σ_xy and P were not checked for autocorrelation (the runs predate it).";
+    return "The block means behind the errors of T_K, σ_xy and P were checked for autocorrelation at " + std::to_string(checked) + " of " +
+           std::to_string(total) + " grid points (lag-1 r1 above " + number(kBlockCorrelationZ) +
+           "/sqrt(n) counts, one-sided 95%; those errors are widened by sqrt((1 + r1)/(1 − r1)) before any test): " +
+           (correlated.empty() ? std::string("none correlated.") : correlated + ". About 5% of the checks flag by chance.");
+}
+
+/// The second damping model beside the scenes': T_K's exponent in each regime of the T_K claims
+/// and over every rate, at both damping ratios.
+void writeDampingTable(std::ostream& md, const StudyData& s)
+{
+    if (s.damping.empty()) return;
+    md << "\n## The damping sensitivity of T_K\n\n"
+       << "The unperturbed runs repeated at a second damping ratio ζ (all else equal); T_K's exponent d ln T_K / d ln γ̇ over the "
+          "two fastest rates, all but the fastest, and all rates.\n\n"
+       << "| friction | φ | regime | ζ = 0.2 | ζ second | second | change | t |\n|---|---|---|---|---|---|---|---|\n";
+    std::vector<std::pair<std::string, std::string>> states;
+    for (const DampingPoint& d : s.damping)
+        if (std::find(states.begin(), states.end(), std::pair{d.friction, d.phi}) == states.end()) states.emplace_back(d.friction, d.phi);
+    for (const auto& [friction, phi] : states) {
+        std::string zeta;
+        const std::vector<GridPoint> damped = dampingPoints(s, friction, phi, zeta);
+        std::vector<const GridPoint*> second;
+        for (const GridPoint& p : damped) second.push_back(&p);
+        const auto scene = byRate(s, friction, phi);
+        const auto row = [&](const std::string& regime, std::vector<const GridPoint*> a, std::vector<const GridPoint*> b) {
+            const Slope x = localSlope(a, &GridPoint::kineticAll), y = localSlope(b, &GridPoint::kineticAll);
+            const double d = y.value - x.value, err = std::hypot(x.error, y.error);
+            md << "| " << friction << " | " << phi << " | " << regime << " (" << ratesOf(a) << ") | " << withError(x.value, x.error) << " | "
+               << zeta << " | " << withError(y.value, y.error) << " | " << withError(d, err) << " | " << number(d / err, 2) << " |\n";
+        };
+        if (scene.size() < 3 || second.size() != scene.size()) continue;
+        row("the two fastest rates", {scene.end() - 2, scene.end()}, {second.end() - 2, second.end()});
+        row("all but the fastest", {scene.begin(), scene.end() - 1}, {second.begin(), second.end() - 1});
+        row("all rates", scene, second);
+    }
+}
+
 } // namespace
 
 void adjustForMultipleTests(std::vector<Claim>& claims)
@@ -736,8 +919,9 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
        << "% of its value from a window reaching back to half that start (runs that predate this check: not checked, "
           "counted). The table below the claims lists every probe run and both checks. Rates are the paper's r read as I = 10 r (physics.md §1.5a); each row names the rates its "
           "fit spans.\n\n"
+       << blockCheck(study) << "\n\n"
        << "Verdicts: " << count["reproduced"] << " reproduced, " << count["refuted"] << " refuted, " << count["inconclusive"]
-       << " inconclusive. " << tested << " rows carry a test: at 95% each, about " << number(kAlpha * tested, 2)
+       << " inconclusive" << (count["not"] ? ", " + std::to_string(count["not"]) + " not applicable" : std::string()) << ". " << tested << " rows carry a test: at 95% each, about " << number(kAlpha * tested, 2)
        << " false refutations are expected by chance if every claim were true. After Holm's correction over those " << tested
        << " tests: " << adjusted["refuted"] << " refuted.\n\n"
        << "| claim | paper | ours | runs | verdict | after Holm | statistic |\n|---|---|---|---|---|---|---|\n";
@@ -759,6 +943,18 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
                << withError(p.inertialNumber) << " | " << p.regime << " | " << q.force << " | " << q.seed << " | " << withError(q.diffusionRatio) << " | "
                << (q.status != "linear" ? "no: " + q.status : subDiffusive(p) ? std::string("no: D_z(0) sub-diffusive") : std::string("yes"))
                << " |\n";
+    writeDampingTable(md, study);
+    if (!study.relaxations.empty()) {
+        md << "\n## The relaxation after the shear stops\n\n"
+           << "Sheared at the rate given past the start-up, then the shear stopped (the affine flow off, the peculiar velocities "
+              "kept) and the packing relaxed at fixed volume with the preparation's drag to a stationary state.\n\n"
+           << "| friction | φ | r | sheared σ_xy [Pa] | sheared P [Pa] | relaxed σ_xy [Pa] | relaxed P [Pa] | unjammed | stationary | time [s] |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const Relaxation& x : study.relaxations)
+            md << "| " << x.friction << " | " << x.phi << " | " << x.rate << " | " << withError(x.shearedStress) << " | "
+               << withError(x.shearedPressure) << " | " << number(x.relaxedStress.value) << " | " << number(x.relaxedPressure.value)
+               << " | " << (x.unjammed ? "yes" : "no") << " | " << (x.converged ? "yes" : "no") << " | " << number(x.time, 3) << " |\n";
+    }
 }
 
 } // namespace study

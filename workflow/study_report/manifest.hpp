@@ -8,8 +8,9 @@
 namespace study {
 
 /// One line of the manifest the report rule writes: kind (shear, scan, isf, flow, emulsion,
-/// compare), the sweep point (friction, phi, paper rate r, probe force in P d_L^2, seed; "-"
-/// where it does not apply) and the path of the HDF5 file or compare directory.
+/// compare, damping, relax), the sweep point (friction, phi, paper rate r, probe force in P d_L^2
+/// — for a damping run its damping ratio ζ —, seed; "-" where it does not apply) and the path of
+/// the HDF5 file or compare directory.
 struct ManifestEntry {
     std::string kind, friction, phi, rate, force, seed, path;
 };

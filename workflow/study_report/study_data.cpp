@@ -57,6 +57,19 @@ void addRow(StudyData& s, const std::string& quantity, const std::string& fricti
     s.table.push_back({quantity, friction, phi, rate, species, m});
 }
 
+/// /results/<name> of a shear run, its error widened where its block means are correlated
+/// (/results/<name>_block_lag1; runs that predate it are taken as they are); `notes` gets why.
+Measured checkedBlockAverage(const ResultFile& f, const std::string& name, const std::string& label, std::vector<std::string>& notes)
+{
+    const Measured m = f.scalar("/results/" + name);
+    const std::string lag1 = "/results/" + name + "_block_lag1";
+    if (!f.has(lag1)) return m;
+    std::string note;
+    const Measured widened = widenForCorrelatedBlocks(m, f.scalar(lag1), note);
+    if (!note.empty()) notes.push_back(name + " (" + label + "): " + note);
+    return widened;
+}
+
 } // namespace
 
 StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::string& parametricPath, const Summary* summary)
@@ -72,6 +85,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     };
     struct Runs {
         std::vector<Measured> rate, diffusion, stress, large, small, all, inertial;
+        std::vector<std::string> correlated; ///< block means found correlated (seed, observable, r1)
+        bool blocksChecked = false;
         std::vector<Measured> pressure, diffusionLarge, diffusionSmall;
         std::map<std::string, Measured> unperturbedDiffusion; ///< D_z of F0 by seed
         std::vector<std::string> regimes;                      ///< diffusiveRegime of each F0
@@ -96,14 +111,18 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         Runs& r = runs[key];
         const std::string label = " (seed " + e.seed + ")";
         if (std::stod(e.force) == 0.0) {
+            r.blocksChecked = f.has("/results/sigma_xy_block_lag1");
+            const auto blockAverage = [&](const std::string& name) {
+                return checkedBlockAverage(f, name, "seed " + e.seed, r.correlated);
+            };
             r.rate.push_back(f.scalar("/results/shear_rate"));
             r.diffusion.push_back(f.scalar("/results/all/D_z"));
             r.unperturbedDiffusion[e.seed] = r.diffusion.back();
-            r.stress.push_back(f.scalar("/results/sigma_xy"));
-            r.large.push_back(f.scalar("/results/large/T_K"));
-            r.small.push_back(f.scalar("/results/small/T_K"));
-            r.all.push_back(f.scalar("/results/all/T_K"));
-            r.pressure.push_back(f.scalar("/results/pressure"));
+            r.stress.push_back(blockAverage("sigma_xy"));
+            r.large.push_back(blockAverage("large/T_K"));
+            r.small.push_back(blockAverage("small/T_K"));
+            r.all.push_back(blockAverage("all/T_K"));
+            r.pressure.push_back(blockAverage("pressure"));
             r.inertial.push_back(f.scalar("/results/inertial_number"));
             r.diffusionLarge.push_back(f.scalar("/results/large/D_z"));
             r.diffusionSmall.push_back(f.scalar("/results/small/D_z"));
@@ -145,6 +164,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         p.diffusionLarge = pooled(r.diffusionLarge);
         p.diffusionSmall = pooled(r.diffusionSmall);
         p.largeDiameter = r.largeDiameter;
+        p.correlatedBlocks = r.correlated;
+        p.blocksChecked = r.blocksChecked;
         // The worst seed decides: one sub-diffusive run makes the pooled D_z a mix of regimes.
         for (const std::string& regime : r.regimes)
             if (regime != "not checked" && (p.regime == "not checked" || p.regime == "diffusive")) p.regime = regime;
@@ -226,6 +247,23 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
                        f.scalar(std::string("/results/") + species + "/T_eff_isf"));
             }
             s.isf.push_back(run);
+        } else if (e.kind == "damping") {
+            const ResultFile f = open(e.path);
+            std::vector<std::string> notes;
+            DampingPoint d{e.friction, e.phi, e.rate, e.force, f.scalar("/results/shear_rate"),
+                           checkedBlockAverage(f, "all/T_K", "damping " + e.force + ", seed " + e.seed, notes)};
+            addRow(s, "T_K (damping ratio " + e.force + ", seed " + e.seed + ")", e.friction, e.phi, e.rate, "all", d.kineticAll);
+            s.damping.push_back(d);
+        } else if (e.kind == "relax") {
+            const ResultFile f = open(e.path);
+            Relaxation x{e.friction, e.phi, e.rate, f.scalar("/results/sigma_xy"), f.scalar("/results/pressure"),
+                         f.scalar("/results/relaxed/shear_stress"), f.scalar("/results/relaxed/pressure"),
+                         f.scalar("/results/relaxed/unjammed").value != 0.0, f.scalar("/results/relaxed/converged").value != 0.0,
+                         f.scalar("/results/relaxed/time").value};
+            addRow(s, "sigma_xy sheared, before the relaxation", e.friction, e.phi, e.rate, "all", x.shearedStress);
+            addRow(s, "sigma_xy after the shear stops (relaxed)", e.friction, e.phi, e.rate, "all", x.relaxedStress);
+            addRow(s, "P after the shear stops (relaxed)", e.friction, e.phi, e.rate, "all", x.relaxedPressure);
+            s.relaxations.push_back(x);
         } else if (e.kind == "compare") {
             // the compare directory and, in `force`'s place, nothing: the shear run is the emulsion row
             Ergodicity erg;

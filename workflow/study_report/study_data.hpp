@@ -4,6 +4,7 @@
 /// parametric MSD-AD run; the ergodicity comparisons; and the table of every fitted number.
 #pragma once
 
+#include "block_correlation.hpp"
 #include "diffusive_regime.hpp"
 #include "linear_response.hpp"
 #include "manifest.hpp"
@@ -39,6 +40,28 @@ struct GridPoint {
     std::string regime = "not checked"; ///< of the unperturbed runs' D_z (diffusiveRegime; the worst seed)
     std::vector<ProbeRun> probes;     ///< every probe run, used or not
     int linearProbes = 0;             ///< how many of them entered chi_z and T_eff
+    /// Where the block means behind stress, pressure or kineticAll were correlated (their errors
+    /// above are then widened): "sigma_xy: r1 = … of n blocks, error x…"; empty where they were not.
+    std::vector<std::string> correlatedBlocks;
+    bool blocksChecked = false;       ///< the runs recorded the block means' autocorrelation
+};
+
+/// An unperturbed run with another damping ratio (a `damping` entry of the manifest).
+struct DampingPoint {
+    std::string friction, phi, rate, dampingRatio; ///< as in the manifest (ζ in its force column)
+    Measured shearRate;                            ///< [1/s]
+    Measured kineticAll;                           ///< T_K of all particles [J] (widened for correlated blocks)
+};
+
+/// The relaxation after the shear stops (a `relax` entry): the steady sheared state and the state
+/// the packing relaxes to at fixed volume with the shear stopped.
+struct Relaxation {
+    std::string friction, phi, rate;
+    Measured shearedStress, shearedPressure;   ///< block averages of the sheared steady state [Pa]
+    Measured relaxedStress, relaxedPressure;   ///< of the relaxed state [Pa]
+    bool unjammed = false;                     ///< the relaxed pressure vanished (P < 1e-9 E*)
+    bool converged = false;                    ///< the relaxation reached a stationary state
+    double time = 0.0;                         ///< simulated time it took [s]
 };
 
 /// flow_curves' fits of one (friction, phi).
@@ -92,6 +115,8 @@ struct StudyData {
     std::vector<FlowFit> flows;
     std::vector<Scan> scans;
     std::vector<IsfRun> isf;
+    std::vector<DampingPoint> damping;
+    std::vector<Relaxation> relaxations;
     std::vector<Ergodicity> ergodicity;
     Parametric parametric;
     std::vector<Fitted> table;
