@@ -6,6 +6,7 @@
 #include "fdr_measurements.hpp"
 #include "linear_response_scan.hpp"
 #include "progress_line.hpp"
+#include "relax_after_shear.hpp"
 #include "results.hpp"
 #include "shear_md_config.hpp"
 
@@ -39,7 +40,11 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace shear_md {
 
@@ -95,12 +100,15 @@ public:
         if (resumed) writer_->discardFramesAfter(resumed->step);
 
         std::optional<core::Simulation<Law>> sim;
-        // A checkpoint of the preparation (stage 0) continues it; one of the shear (stage 1) the shear.
+        // A checkpoint of the preparation (stage 0) continues it; one of the shear (stage 1) the
+        // shear; one of the relaxation after the shear (stage 2) the relaxation, the shear's
+        // results being in the partial output already.
         const bool inPreparation = resumed && core::prepare::inPreparation(counters);
+        const bool relaxing = resumed && inRelaxation(counters);
         if (resumed) {
             sim.emplace(core::Simulation<Law>::fromState(*resumed, law_));
             std::cout << "resumed from " << checkpointPath() << " at step " << resumed->step
-                      << (inPreparation ? " of the preparation" : "") << "\n";
+                      << (inPreparation ? " of the preparation" : relaxing ? " of the relaxation after the shear" : "") << "\n";
             sim->setThreads(config_.threads);
             if (inPreparation) prepare(*sim, core::prepare::cursorOf(counters));
         } else {
@@ -108,7 +116,9 @@ public:
         }
         sim->setThreads(config_.threads);
 
-        if (config_.shearStage()) shear(*sim, resumed && !inPreparation ? &counters : nullptr);
+        if (config_.shearStage() && !relaxing) shear(*sim, resumed && !inPreparation ? &counters : nullptr);
+        if (config_.relaxAfter == 1)
+            relaxAfter(*sim, relaxing ? std::optional(core::prepare::cursorOf(counters)) : std::nullopt);
         if (!config_.xyz.empty())
             core::io::writeExtendedXyz(config_.xyz, sim->particles(), sim->box(), sim->shearRate(), sim->stepCount(),
                                        sim->time(), false);
@@ -371,8 +381,9 @@ private:
         shearStartTime_ = shearStartTimeFor(sim, counters);
         wallBefore_ = counters ? counters->at("shear_wall") : 0.0;
         const auto shearStart = std::chrono::steady_clock::now();
-        // The interval runs on from the preparation's last checkpoint (or the start of the run).
-        auto lastCheckpoint = lastCheckpoint_;
+        // The interval runs on from the preparation's last checkpoint (or the start of the run),
+        // and on into the relaxation after the shear.
+        auto& lastCheckpoint = lastCheckpoint_;
         const Index firstStep = first;
         const int minContacts = prepare::minContactsOf<Law>();
         for (Index s = first; s <= steps; ++s) {
@@ -437,6 +448,34 @@ private:
         summarise(sim, blocks, rate, steps - firstStep + 1, wall);
         fdr.report(*file_, rate, blocks[0].estimate().mean);
         errorAgainstRunTime(*series[1]);
+    }
+
+    /// shear.relax-after: stops the flow and relaxes the packing (relax_after_shear.hpp), from a
+    /// fresh start or from the cursor of a stage-2 checkpoint (the state then has the flow stopped
+    /// already); checkpointed like the preparation, so a kill loses at most one interval here too.
+    void relaxAfter(core::Simulation<Law>& sim, std::optional<core::prepare::PreparationCursor> resumedCursor)
+    {
+        using namespace core;
+        prepare::PreparationCursor cursor;
+        cursor.phase = prepare::PreparationCursor::kRelax;
+        if (resumedCursor)
+            cursor = *resumedCursor;
+        else
+            stopShear(sim, config_.protocol.dampingTime, tau_);
+        const auto checkpoint = relaxationCheckpoint(sim, checkpointPath(), config_.checkpointInterval, lastCheckpoint_,
+                                                     [&] { writer_->flush(); });
+        const auto report = [&](const char* stage, double f) { progress_(stage, f); };
+        const RelaxedState r = relaxAfterShear(sim, config_.material, tau_, config_.protocol, cursor, report, checkpoint);
+        progress_.done();
+        // The shear's block means, as written to /results (by this run or by the one it resumes).
+        const auto sheared = [&](const char* name) { return file_->readDoubles(std::string("/results/") + name).values.at(0); };
+        const double pressure = sheared("pressure"), shearStress = sheared("sigma_xy");
+        std::cout << "relaxed after the shear (" << std::setprecision(3) << r.time << " s"
+                  << (r.converged ? "" : ", not converged") << (r.unjammed ? ", unjammed" : "") << "): P "
+                  << std::setprecision(4) << pressure << " -> " << r.pressure << " Pa, sigma_xy " << shearStress << " -> "
+                  << r.shearStress << " Pa, sigma_xy_relaxed/sigma_xy_sheared = " << r.shearStress / shearStress
+                  << "  Z = " << r.coordination << "\n";
+        writeRelaxed(*file_, r);
     }
 
     /// Runs the linear-response scans the scene asks for, from the sheared state before the long

@@ -40,6 +40,7 @@ const std::vector<core::run::KeySpec>& keyTable()
         {"shear.strain", "", "> 0, or 0 with shear.duration > 0"},
         {"shear.drag", "kg/s", ">= 0"},
         {"shear.duration", "s", ">= 0 (0: run to shear.strain; needed when there is no shear)"},
+        {"shear.relax-after", "", "0 or 1 (1 needs the shear stage)"},
         {"thermostat.temperature", "J", ">= 0 (0: no thermostat)"},
         {"thermostat.friction", "1/s", "> 0 when thermostat.temperature > 0"},
         {"measure.msd", "", "0 or 1"},
@@ -106,6 +107,10 @@ po::options_description describe(ShearMdConfig& c)
     key("shear.strain", &c.strain, "strain to shear");
     key("shear.drag", &c.drag, "drag coefficient b of the force -b(v - rate y x)");
     key("shear.duration", &c.duration, "duration of the shear stage instead of a strain");
+    key("shear.relax-after", &c.relaxAfter,
+        "1: after the shear and its results, stop the flow (rate 0, peculiar velocities kept), remove the probe force and "
+        "the bath, switch on the preparation's drag m_L/(prepare.damping-time tau) and relax as the preparation does; "
+        "writes /results/relaxed/* (a packing without a yield stress loses its shear stress)");
     key("thermostat.temperature", &c.temperature, "temperature of a Langevin bath on peculiar velocities");
     key("thermostat.friction", &c.bathFriction, "friction rate of the bath");
     d.add_options()("measure.msd", core::run::defaulted(&c.msdFlag), helpText("measure.msd", "measure the MSD along z and D_z per species").c_str());
@@ -191,6 +196,10 @@ void validate(const ShearMdConfig& c)
     require(c.protocol.expansionStep > 0.0 && c.protocol.expansionStep <= 0.05, "prepare.expansion-step", c.protocol.expansionStep);
     require(c.inertialNumber >= 0.0 && std::isfinite(c.inertialNumber), "shear.inertial-number", c.inertialNumber);
     require(c.duration >= 0.0 && std::isfinite(c.duration), "shear.duration", c.duration);
+    require(c.relaxAfter == 0 || c.relaxAfter == 1, "shear.relax-after", c.relaxAfter);
+    if (c.relaxAfter == 1 && !c.shearStage())
+        throw core::InputError("shear.relax-after = 1 with run.stages = '" + c.stages + "': the relaxation follows the shear; "
+                               "allowed: " + keyOf("shear.relax-after").allowed);
     if (c.inertialNumber == 0.0 && c.shearRate == 0.0 && c.duration == 0.0 && c.shearStage())
         throw core::InputError("shear.inertial-number = 0 and shear.rate = 0 (no shear) need shear.duration > 0");
     require(c.temperature >= 0.0 && std::isfinite(c.temperature), "thermostat.temperature", c.temperature);

@@ -43,6 +43,7 @@ struct ShearMdConfig {
     double strain = 0.02;         ///< shear.strain
     double drag = 0.0;            ///< shear.drag: b [kg/s] of −b(v − γ̇ y x̂)
     double duration = 0.0;        ///< shear.duration [s]: run this long instead of to shear.strain (0 = use the strain)
+    int relaxAfter = 0;           ///< shear.relax-after (0/1): stop the shear and relax with the preparation's drag
     double skin = 10e-6;          ///< neighbor.skin [m]
     double temperature = 0.0;     ///< thermostat.temperature [J]: BAOAB bath on peculiar velocities (0 = none)
     double bathFriction = 0.0;    ///< thermostat.friction γ [1/s]

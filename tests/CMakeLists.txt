@@ -74,6 +74,12 @@ target_compile_definitions(physics_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_S
 grantherm_set_warnings(physics_tests)
 gtest_discover_tests(physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
+# physics: shear_md's stages through its own run (run_shear.hpp), the output file read back; < ~20 s each.
+add_executable(shear_md_physics_tests physics/relax_after_shear_test.cpp)
+target_link_libraries(shear_md_physics_tests PRIVATE shear_md_config GTest::gtest_main)
+grantherm_set_warnings(shear_md_physics_tests)
+gtest_discover_tests(shear_md_physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
 # validation: slower, tighter statistical twins of physics tests (minutes); label validation, not run by CI.
 add_executable(validation_tests validation/replica_exchange_validation_test.cpp validation/small_box_validation_test.cpp
   validation/fluid_fdr_validation_test.cpp validation/small_box_flat_validation_test.cpp)
@@ -90,6 +96,8 @@ add_test(NAME cli.bad_inputs
 add_test(NAME cli.checkpoint_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_resume.sh $<TARGET_FILE:shear_md>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
+add_test(NAME cli.relax_after_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/relax_after_resume.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_relax_after_resume)
 add_test(NAME cli.stages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stages.sh $<TARGET_FILE:shear_md> ${CMAKE_CURRENT_BINARY_DIR}/cli_stages)
 add_test(NAME cli.cmake_package
@@ -122,7 +130,7 @@ add_test(NAME cli.random_kills
 add_test(NAME cli.random_kills_anneal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_anneal 3 1
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
-set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.stages cli.cmake_package cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
+set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.relax_after_resume cli.stages cli.cmake_package cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
                      cli.random_kills_anneal PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME validation.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2

@@ -82,6 +82,9 @@ check isf-with-probe        "measure.isf-force"     "${base[@]}" "${n50[@]}" --m
 check few-samples            "output.samples"        "${base[@]}" "${n50[@]}" --output.samples 3 --out out.h5
 check negative-inherent      "measure.inherent-every" "${base[@]}" "${n50[@]}" --measure.inherent-every -1 --out out.h5
 check inherent-frictional  "contact.friction = 0"  "${fast[@]}" --contact.friction 0.3 "${n50[@]}" --measure.inherent-every 5 --out out.h5
+check relax-after-two        "shear.relax-after"     "${base[@]}" "${n50[@]}" --shear.relax-after 2 --out out.h5
+check relax-after-not-number "shear.relax-after"     "${base[@]}" "${n50[@]}" --shear.relax-after yes --out out.h5
+check relax-after-no-shear   "shear.relax-after"     "${base[@]}" "${n50[@]}" --shear.relax-after 1 --run.stages prepare --out out.h5
 
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]
