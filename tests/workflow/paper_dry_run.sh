@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # The paper study's dry run (snakemake -n, data/studies/paper.yaml): the job count of every rule,
 # and a runtime and memory request on every job that goes to a scheduler (slowest runs: hours).
-# Bad study files (a misspelt key, a missing section or key, a strain not above the discard)
+# Bad study files (a misspelt key, a missing section or key, a strain not above the discard, a
+# damping ratio out of range, a relaxation point off the grid, a per-friction strain missing one)
 # exit 2 with a message naming the key, before any job is planned.
 #   paper_dry_run.sh <source-dir> <work-dir>
 set -u
@@ -51,4 +52,7 @@ bad "a misspelt grid key" "grid.discard_strian" 's/^  discard_strain:/  discard_
 bad "an unknown section" "reprot" 's/^report:/reprot:/'
 bad "no probe forces" "lacks force" '/^  force: \[/d'
 bad "a strain not above the discard" "not above grid.discard_strain" 's/^  discard_strain: 1 /  discard_strain: 6 /'
+bad "a damping ratio out of range" "damping.damping_ratio = 1.5" 's/^  damping_ratio: "0.05"/  damping_ratio: "1.5"/'
+bad "a relaxation point off the grid" "relax.points holds friction=frictionless, phi=0.6428, rate=3e-5" 's/phi: "0.6428", rate: "1e-4"}/phi: "0.6428", rate: "3e-5"}/'
+bad "a strain map without a friction" "gives no value for frictional" 's/^  strain: {frictional: 9, frictionless: 5}/  strain: {frictionless: 5}/'
 finish
