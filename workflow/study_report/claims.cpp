@@ -845,6 +845,30 @@ void writeDampingTable(std::ostream& md, const StudyData& s)
     }
 }
 
+/// χ_z by the two protocols where both ran: the permanent probe of the grid (its linear probe runs'
+/// mean) and the switch-on replicas of the ISF run at the same point (independent realisations,
+/// the force switched on at each origin). Equal within errors unless the probe changes the state.
+void writeMobilityProtocols(std::ostream& md, const StudyData& s)
+{
+    std::string rows;
+    for (const IsfRun& r : s.isf) {
+        const GridPoint* p = nullptr;
+        for (const GridPoint& q : s.grid)
+            if (q.friction == r.friction && q.phi == r.phi && q.rate == r.rate) p = &q;
+        if (!p || !std::isfinite(r.switchOnMobility.value)) continue;
+        const double d = r.switchOnMobility.value - p->mobility.value, err = std::hypot(r.switchOnMobility.error, p->mobility.error);
+        rows += "| " + r.friction + " | " + r.phi + " | " + r.rate + " | " + withError(p->mobility) + " (" + std::to_string(p->linearProbes) +
+                " runs) | " + withError(r.switchOnMobility) + " | " + withError(ratioOf(r.switchOnMobility, p->mobility)) + " | " +
+                number(d / err, 2) + (subDiffusive(*p) ? " (grid point sub-diffusive)" : "") + " |\n";
+    }
+    if (rows.empty()) return;
+    md << "\n## The mobility by two protocols\n\n"
+       << "χ_z (all particles) from the permanent probe of the grid (the mean over its probe runs in linear response) and from the "
+          "switch-on realisations of the ISF run at the same point; t of their difference.\n\n"
+       << "| friction | φ | r | permanent probe [s/kg] | switch-on [s/kg] | ratio | t |\n|---|---|---|---|---|---|---|\n"
+       << rows;
+}
+
 } // namespace
 
 void adjustForMultipleTests(std::vector<Claim>& claims)
@@ -944,6 +968,7 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
                << (q.status != "linear" ? "no: " + q.status : subDiffusive(p) ? std::string("no: D_z(0) sub-diffusive") : std::string("yes"))
                << " |\n";
     writeDampingTable(md, study);
+    writeMobilityProtocols(md, study);
     if (!study.relaxations.empty()) {
         md << "\n## The relaxation after the shear stops\n\n"
            << "Sheared at the rate given past the start-up, then the shear stopped (the affine flow off, the peculiar velocities "

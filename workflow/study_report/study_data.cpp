@@ -237,7 +237,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             const auto curve = [&](const char* name) { return summary ? std::vector<double>{} : f.values(name); };
             IsfRun run{e.friction, e.phi, e.rate, e.path, curve("/curves/all/fs_k"), curve("/curves/all/chi_k"),
                        curve("/curves/all/chi_k_err"), f.scalar("/results/all/T_eff_isf"),
-                       f.scalar("/results/all/T_eff_switch_on")};
+                       f.scalar("/results/all/T_eff_switch_on"),
+                       f.has("/results/all/chi_z_switch_on") ? f.scalar("/results/all/chi_z_switch_on") : Measured{NAN, NAN, "s kg-1", ""}};
             if (f.has("/results/all/error_blocks") && f.scalar("/results/all/error_blocks").value >= 2)
                 run.errorBlocks = static_cast<int>(f.scalar("/results/all/error_blocks").value);
             addRow(s, "T_eff ISF route", e.friction, e.phi, e.rate, "all", run.isfTemperature);

@@ -84,6 +84,7 @@ struct IsfRun {
     std::string friction, phi, rate, path;
     std::vector<double> selfScattering, chiK, chiKError;
     Measured isfTemperature, einsteinTemperature; ///< T_eff_isf, T_eff_switch_on (all) [J]
+    Measured switchOnMobility;                    ///< chi_z_switch_on (all) [s/kg]; NaN where not recorded
     int errorBlocks = 8;                          ///< time blocks behind its D_z (error_blocks; 8 when not recorded)
 };
 
