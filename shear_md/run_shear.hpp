@@ -727,10 +727,35 @@ private:
         writeResult(*file_, "all/T_K", estimate(4).mean, estimate(4).standardError, "J", "kinetic temperature");
         writeResult(*file_, "large/T_K", estimate(5).mean, estimate(5).standardError, "J", "kinetic temperature");
         writeResult(*file_, "small/T_K", estimate(6).mean, estimate(6).standardError, "J", "kinetic temperature");
+        // The block means behind each block error above (in ShearObservables order).
+        const char* const blockNames[] = {"pressure", "sigma_xy", "energy", "coordination", "all/T_K", "large/T_K", "small/T_K"};
+        for (std::size_t k = 0; k < std::size(blockNames); ++k) writeBlockCorrelation(blockNames[k], blocks[k]);
         writeResult(*file_, "phi", phi, 0.0, "1", "volume fraction");
         writeResult(*file_, "shear_rate", rate, 0.0, "s-1", "shear rate");
         writeResult(*file_, "inertial_number", inertial, inertial * 0.5 * pressure.standardError / pressure.mean, "1",
                     "I = rate d_L sqrt(rho/P)");
+    }
+
+    /// /results/<name>_block_lag1: the lag-1 autocorrelation r1 of the block means behind
+    /// <name>_err, with 1/sqrt(n) as its error (Bartlett, for independent blocks; |r1| well
+    /// above it says the blocks are too short and the error too small), and /results/<name>_blocks = n
+    /// (a count, so without _err, like the Einstein route's error_blocks).
+    void writeBlockCorrelation(const std::string& name, const core::observe::BlockAverage& blocks)
+    {
+        const std::vector<double>& means = blocks.blockMeans();
+        const double n = static_cast<double>(means.size());
+        const double r1 = core::observe::lagOneAutocorrelation(means);
+        const double error = std::isfinite(r1) ? 1.0 / std::sqrt(n) : std::numeric_limits<double>::quiet_NaN();
+        const std::string what = std::isfinite(r1)
+            ? "lag-1 autocorrelation of the block means behind " + name + "_err (0 for independent blocks)"
+            : "lag-1 autocorrelation of the block means behind " + name + "_err: NaN, " +
+                  (means.size() < 3 ? "fewer than 3 block means" : "the block means do not vary");
+        const auto put = [&](const std::string& path, double v, const std::string& description) {
+            file_->writeDataset("/results/" + path, std::span<const double>(&v, 1), {}, "1", description);
+        };
+        put(name + "_block_lag1", r1, what);
+        put(name + "_block_lag1_err", error, "its standard error 1/sqrt(blocks) for independent blocks (Bartlett)");
+        put(name + "_blocks", n, "number of block means behind " + name + "_err");
     }
 
     const ShearMdConfig& config_;

@@ -41,7 +41,7 @@ noRelax=("${args[@]}")
 noRelax[${#noRelax[@]}-1]=0
 "$exe" "${noRelax[@]}" --out plain.h5 > plain.log || fail "run without the relaxation failed"
 h5ls plain.h5/results/relaxed > /dev/null 2>&1 && fail "a run without shear.relax-after wrote /results/relaxed"
-for name in pressure sigma_xy energy coordination all/T_K; do
+for name in pressure sigma_xy energy coordination all/T_K sigma_xy_block_lag1 sigma_xy_blocks; do
     h5diff straight.h5 plain.h5 "/results/$name" > /dev/null || fail "/results/$name depends on shear.relax-after"
 done
 echo "relax-after resume test: killed mid-write in the relaxation, resumed from it, bit-identical"

@@ -61,6 +61,9 @@ TEST(RelaxAfterShear, BelowJammingThePressureAndTheShearStressVanish)
         << "sigma_xy sheared " << sheared << " Pa, relaxed " << relaxed << " Pa";
     EXPECT_GT(result(file, "relaxed/time"), 0.0);
     EXPECT_EQ(result(file, "relaxed/time_err"), 0.0);
+    // Every sphere a rattler throughout the shear: Z = 0 in every block, so r1 has no spread to use.
+    EXPECT_EQ(result(file, "coordination"), 0.0);
+    EXPECT_TRUE(std::isnan(result(file, "coordination_block_lag1")));
 }
 
 TEST(RelaxAfterShear, AJammedPackingKeepsItsPressureAndBecomesStationary)
@@ -72,4 +75,11 @@ TEST(RelaxAfterShear, AJammedPackingKeepsItsPressureAndBecomesStationary)
     EXPECT_GT(result(file, "relaxed/coordination"), 0.0);
     // Stationary: the preparation's criterion, kinetic energy below 1e-6 of the elastic energy.
     EXPECT_LT(result(file, "relaxed/kinetic_energy"), 1e-6 * result(file, "relaxed/elastic_energy"));
+    // The block-mean diagnostics of the shear stage are there beside each block error.
+    for (const char* name : {"pressure", "sigma_xy", "energy", "coordination", "all/T_K", "large/T_K", "small/T_K"}) {
+        EXPECT_EQ(result(file, std::string(name) + "_blocks"), 10.0) << name;
+        const double r1 = result(file, std::string(name) + "_block_lag1");
+        EXPECT_TRUE(std::isfinite(r1) && std::abs(r1) <= 1.0) << name << ": " << r1;
+        EXPECT_DOUBLE_EQ(result(file, std::string(name) + "_block_lag1_err"), 1.0 / std::sqrt(10.0)) << name;
+    }
 }

@@ -360,3 +360,38 @@ TEST(CorrelatedEstimate, IntegratedTimeOfAnAr1SeriesMatchesTheClosedForm)
     for (double& s : white) s = rng.gaussian();
     EXPECT_NEAR(core::observe::correlatedEstimate(white).integratedTime, 0.5, 0.1);
 }
+
+TEST(LagOneAutocorrelation, KnownAnswersByHand)
+{
+    using core::observe::lagOneAutocorrelation;
+    // +1, −1, … (n = 10): b̄ = 0, Σ d² = 10, Σ d_i d_{i+1} = −9, so r₁ = −9/10.
+    std::vector<double> alternating(10);
+    for (std::size_t i = 0; i < alternating.size(); ++i)
+        alternating[i] = i % 2 == 0 ? 1.0 : -1.0;
+    EXPECT_TRUE(test::approxRelative(lagOneAutocorrelation(alternating), -0.9, kRoundoff));
+    // +1, −1, +1, −1, +1: b̄ = 0.2, d = (0.8, −1.2, …), Σ d² = 3·0.64 + 2·1.44 = 4.8,
+    // Σ d_i d_{i+1} = 4·(−0.96) = −3.84, so r₁ = −0.8.
+    const std::vector<double> odd{1.0, -1.0, 1.0, -1.0, 1.0};
+    EXPECT_TRUE(test::approxRelative(lagOneAutocorrelation(odd), -0.8, kRoundoff));
+    // 1, 2, 3, 4: d = (−1.5, −0.5, 0.5, 1.5), Σ d² = 5, Σ d_i d_{i+1} = 0.75 − 0.25 + 0.75 = 1.25: r₁ = 1/4.
+    const std::vector<double> ramp{1.0, 2.0, 3.0, 4.0};
+    EXPECT_TRUE(test::approxRelative(lagOneAutocorrelation(ramp), 0.25, kRoundoff));
+}
+
+TEST(LagOneAutocorrelation, NaNForFewerThanThreeValuesOrNoSpread)
+{
+    using core::observe::lagOneAutocorrelation;
+    EXPECT_TRUE(std::isnan(lagOneAutocorrelation(std::vector<double>{})));
+    EXPECT_TRUE(std::isnan(lagOneAutocorrelation(std::vector<double>{1.0, 2.0})));
+    EXPECT_TRUE(std::isnan(lagOneAutocorrelation(std::vector<double>{3.0, 3.0, 3.0, 3.0})));
+}
+
+TEST(LagOneAutocorrelation, Ar1CoefficientAndIndependentNormals)
+{
+    using core::observe::lagOneAutocorrelation;
+    // r₁'s standard error is ≈ √((1 − a²)/n) ≤ 1/√n (Bartlett) and its bias O(1/n): 4/√n is a 4σ bound.
+    constexpr std::size_t kLength = 100000;
+    const double bound = 4.0 / std::sqrt(static_cast<double>(kLength));
+    EXPECT_NEAR(lagOneAutocorrelation(ar1Series(4000, kLength, 0.8)), 0.8, bound);
+    EXPECT_NEAR(lagOneAutocorrelation(ar1Series(4001, kLength, 0.0)), 0.0, bound);
+}

@@ -68,6 +68,23 @@ Estimate BlockAverage::estimate() const noexcept
     return {blockStats_.mean(), blockStats_.naiveStandardError(), blockStats_.count()};
 }
 
+double lagOneAutocorrelation(std::span<const double> series)
+{
+    const std::size_t n = series.size();
+    if (n < 3)
+        return kNaN;
+    const double mean = sum(series) / static_cast<double>(n);
+    double squares = 0.0;
+    double products = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = series[i] - mean;
+        squares += d * d;
+        if (i + 1 < n)
+            products += d * (series[i + 1] - mean);
+    }
+    return squares > 0.0 ? products / squares : kNaN;
+}
+
 Estimate estimateFromBlocks(std::span<const double> series, Index nBlocks)
 {
     const Index n = static_cast<Index>(series.size());

@@ -62,6 +62,14 @@ private:
     RunningStats samples_;
 };
 
+/// Lag-1 autocorrelation coefficient of a series b_0 … b_{n−1} with mean b̄,
+///     r₁ = Σ_{i=0}^{n−2} (b_i − b̄)(b_{i+1} − b̄) / Σ_{i=0}^{n−1} (b_i − b̄)²
+/// (the standard estimator, Box & Jenkins, Time Series Analysis, §2.1.5). Applied to block means it
+/// tests the independence that their standard error assumes: for n independent values r₁ has
+/// mean ≈ −1/n and standard error ≈ 1/√n (Bartlett, J. R. Stat. Soc. Suppl. 8, 27 (1946)).
+/// @return NaN for fewer than 3 values, or when all values are equal (no spread to correlate)
+double lagOneAutocorrelation(std::span<const double> series);
+
 /// Splits series into nBlocks contiguous blocks of floor(n/nBlocks) samples and returns the mean of
 /// the block means with sd(block means)/sqrt(nBlocks). The n mod nBlocks samples left over are
 /// dropped at the START of the series, so the most recent data are kept (the start is where any
