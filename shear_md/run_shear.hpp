@@ -730,6 +730,8 @@ private:
         // The block means behind each block error above (in ShearObservables order).
         const char* const blockNames[] = {"pressure", "sigma_xy", "energy", "coordination", "all/T_K", "large/T_K", "small/T_K"};
         for (std::size_t k = 0; k < std::size(blockNames); ++k) writeBlockCorrelation(blockNames[k], blocks[k]);
+        // The steady state behind the averages: σ_xy, P and E of the first block against the rest.
+        for (std::size_t k = 0; k < 3; ++k) writeFirstBlockDeviation(blockNames[k], ShearObservables::kUnits[k], blocks[k]);
         writeResult(*file_, "phi", phi, 0.0, "1", "volume fraction");
         writeResult(*file_, "shear_rate", rate, 0.0, "s-1", "shear rate");
         writeResult(*file_, "inertial_number", inertial, inertial * 0.5 * pressure.standardError / pressure.mean, "1",
@@ -756,6 +758,22 @@ private:
         put(name + "_block_lag1", r1, what);
         put(name + "_block_lag1_err", error, "its standard error 1/sqrt(blocks) for independent blocks (Bartlett)");
         put(name + "_blocks", n, "number of block means behind " + name + "_err");
+    }
+
+    /// /results/<name>_first_block_deviation: the first block mean less the mean of the others, with
+    /// its standard error for a stationary run; a start-up not over when the measurement begins
+    /// (measure.discard-strain too short) makes it large and significant.
+    void writeFirstBlockDeviation(const std::string& name, const std::string& unit, const core::observe::BlockAverage& blocks)
+    {
+        const auto d = core::observe::firstBlockDeviation(blocks.blockMeans());
+        const auto put = [&](const std::string& path, double v, const std::string& description) {
+            file_->writeDataset("/results/" + path, std::span<const double>(&v, 1), {}, unit, description);
+        };
+        put(name + "_first_block_deviation", d.mean,
+            "first block mean behind " + name + " less the mean of the other " + std::to_string(std::max<core::Index>(d.blocks - 1, 0)) +
+                " (NaN below 4 blocks): a stationarity check");
+        put(name + "_first_block_deviation_err", d.standardError,
+            "its standard error for a stationary run, sd(other blocks) sqrt(1 + 1/(n - 1)); the ratio is t with n - 2 dof");
     }
 
     const ShearMdConfig& config_;

@@ -395,3 +395,35 @@ TEST(LagOneAutocorrelation, Ar1CoefficientAndIndependentNormals)
     EXPECT_NEAR(lagOneAutocorrelation(ar1Series(4000, kLength, 0.8)), 0.8, bound);
     EXPECT_NEAR(lagOneAutocorrelation(ar1Series(4001, kLength, 0.0)), 0.0, bound);
 }
+
+TEST(FirstBlockDeviation, KnownAnswerByHand)
+{
+    // {9 | 1, 2, 3, 6}: the rest has mean 3 and sd sqrt(14/3); difference 6, error sd sqrt(1 + 1/4)
+    const auto d = core::observe::firstBlockDeviation(std::vector<double>{9.0, 1.0, 2.0, 3.0, 6.0});
+    EXPECT_TRUE(test::approxRelative(d.mean, 6.0, kRoundoff));
+    EXPECT_TRUE(test::approxRelative(d.standardError, std::sqrt(14.0 / 3.0 * 1.25), kRoundoff));
+    EXPECT_EQ(d.blocks, 5);
+    EXPECT_TRUE(std::isnan(core::observe::firstBlockDeviation(std::vector<double>{1.0, 2.0, 3.0}).mean));
+}
+
+TEST(FirstBlockDeviation, StationaryBlocksPassAndAResidualTransientIsFound)
+{
+    // 400 repeats of 8 independent unit-normal "block means": the ratio is t with 6 dof, beyond 4
+    // with probability 0.0071 (2.8 expected; at most 9 is beyond 3.7 sigma of that binomial). With
+    // the first block 8 sigma off (a start-up not over), the ratio has mean 8/sqrt(8/7) = 7.5 and
+    // falls below 4 only where the others' sd comes out ~1.8x its value: rare (at most 5%).
+    const RngPtr rng = makeRng(4100);
+    int flagged = 0, found = 0;
+    for (int repeat = 0; repeat < 400; ++repeat) {
+        std::vector<double> stationary(8), transient(8);
+        for (int k = 0; k < 8; ++k) {
+            stationary[k] = gsl_ran_gaussian_ziggurat(rng.get(), 1.0);
+            transient[k] = gsl_ran_gaussian_ziggurat(rng.get(), 1.0) + (k == 0 ? 8.0 : 0.0);
+        }
+        const auto a = core::observe::firstBlockDeviation(stationary), b = core::observe::firstBlockDeviation(transient);
+        flagged += std::abs(a.mean) > 4.0 * a.standardError;
+        found += b.mean > 4.0 * b.standardError;
+    }
+    EXPECT_LE(flagged, 9);
+    EXPECT_GE(found, 380);
+}

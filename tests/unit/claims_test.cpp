@@ -362,6 +362,17 @@ TEST(Claims, CorrelatedBlockMeansWidenTheErrorByTheAr1Factor)
     EXPECT_TRUE(note.empty());
 }
 
+TEST(Claims, AStartUpNotOverIsFlaggedOnlyWhenBothSignificantAndLarge)
+{
+    const auto check = [](double deviation, double error) {
+        return study::stationarity({{"sigma_xy", {1e6, 2e4, "Pa", ""}, {deviation, error, "Pa", ""}}});
+    };
+    EXPECT_EQ(check(2e5, 2e4), "not stationary (sigma_xy: first block − the others = 20% of the mean, 10 σ)");
+    EXPECT_EQ(check(2e5, 1e5), "stationary");  // 2 σ: within the noise of 8 blocks
+    EXPECT_EQ(check(3e4, 5e3), "stationary");  // 6 σ but 3% of the mean: moves no verdict
+    EXPECT_EQ(check(NAN, NAN), "not checked"); // runs that predate the check
+}
+
 TEST(Claims, HolmKeepsAStrongRefutationAndDropsAMarginalOne)
 {
     // three tests (p = 0.001, 0.03, 0.2) and an untested row: 0.001 <= 0.05/3 stays refuted,

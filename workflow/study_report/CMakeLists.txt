@@ -10,7 +10,7 @@ add_executable(study_report
   study_page.cpp
 )
 # The claims table: its own library, so that the unit tests check its verdicts on made-up numbers.
-add_library(study_claims STATIC claims.cpp block_correlation.cpp diffusive_regime.cpp linear_response.cpp)
+add_library(study_claims STATIC claims.cpp block_correlation.cpp diffusive_regime.cpp linear_response.cpp stationarity.cpp)
 target_include_directories(study_claims PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(study_claims PUBLIC grantherm::core GSL::gsl)
 grantherm_set_warnings(study_claims)

@@ -814,6 +814,24 @@ std::string blockCheck(const StudyData& s)
            (correlated.empty() ? std::string("none correlated.") : correlated + ". About 5% of the checks flag by chance.");
 }
 
+/// The header's sentence on the steady state of the grid's unperturbed runs.
+std::string stationarityCheck(const StudyData& s)
+{
+    int checked = 0;
+    for (const GridPoint& p : s.grid) checked += p.stationarity != "not checked";
+    checked += static_cast<int>(s.notStationary.size());
+    const int total = static_cast<int>(s.grid.size() + s.notStationary.size());
+    if (checked == 0) return "The steady state of the unperturbed runs was not checked (the runs predate it).";
+    std::string out = "The steady state after the discarded start-up was checked at " + std::to_string(checked) + " of " +
+                      std::to_string(total) + " grid points (the first block mean of σ_xy, P and E against the others: more than " +
+                      number(kDriftSigmas) + " standard errors and " + number(100 * kDriftFraction) + "% of the mean is a start-up not over): ";
+    if (s.notStationary.empty()) return out + "all stationary.";
+    out += std::to_string(s.notStationary.size()) + " not stationary, kept in runs.tsv and left out of every verdict: ";
+    for (std::size_t k = 0; k < s.notStationary.size(); ++k)
+        out += (k ? "; " : "") + pointName(s.notStationary[k]) + " " + s.notStationary[k].stationarity.substr(std::string("not stationary ").size());
+    return out + ".";
+}
+
 /// The second damping model beside the scenes': T_K's exponent in each regime of the T_K claims
 /// and over every rate, at both damping ratios.
 void writeDampingTable(std::ostream& md, const StudyData& s)
@@ -943,7 +961,7 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
        << "% of its value from a window reaching back to half that start (runs that predate this check: not checked, "
           "counted). The table below the claims lists every probe run and both checks. Rates are the paper's r read as I = 10 r (physics.md §1.5a); each row names the rates its "
           "fit spans.\n\n"
-       << blockCheck(study) << "\n\n"
+       << blockCheck(study) << " " << stationarityCheck(study) << "\n\n"
        << "Verdicts: " << count["reproduced"] << " reproduced, " << count["refuted"] << " refuted, " << count["inconclusive"]
        << " inconclusive" << (count["not"] ? ", " + std::to_string(count["not"]) + " not applicable" : std::string()) << ". " << tested << " rows carry a test: at 95% each, about " << number(kAlpha * tested, 2)
        << " false refutations are expected by chance if every claim were true. After Holm's correction over those " << tested

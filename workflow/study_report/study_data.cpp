@@ -90,6 +90,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         std::vector<Measured> pressure, diffusionLarge, diffusionSmall;
         std::map<std::string, Measured> unperturbedDiffusion; ///< D_z of F0 by seed
         std::vector<std::string> regimes;                      ///< diffusiveRegime of each F0
+        std::vector<std::string> stationarities;               ///< stationarity of each F0
         std::vector<Probe> probes;
         double largeDiameter = 0.0;
     };
@@ -128,6 +129,11 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             r.diffusionSmall.push_back(f.scalar("/results/small/D_z"));
             r.largeDiameter = 2.0 * f.configuration("particles", "large-radius");
             const auto optional = [&](const std::string& name) { return f.has(name) ? f.scalar(name) : Measured{NAN, NAN, "", ""}; };
+            std::vector<DriftCheck> drifts;
+            for (const char* name : {"sigma_xy", "pressure", "energy"})
+                drifts.push_back({name, f.scalar(std::string("/results/") + name),
+                                  optional(std::string("/results/") + name + "_first_block_deviation")});
+            r.stationarities.push_back(stationarity(drifts));
             r.regimes.push_back(diffusiveRegime(optional("/results/all/msd_z_fit_start"), r.largeDiameter, r.diffusion.back(),
                                                 optional("/results/all/D_z_wide_window")));
             addRow(s, "D_z" + label, e.friction, e.phi, e.rate, "all", r.diffusion.back());
@@ -169,6 +175,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         // The worst seed decides: one sub-diffusive run makes the pooled D_z a mix of regimes.
         for (const std::string& regime : r.regimes)
             if (regime != "not checked" && (p.regime == "not checked" || p.regime == "diffusive")) p.regime = regime;
+        for (const std::string& state : r.stationarities)
+            if (state != "not checked" && (p.stationarity == "not checked" || p.stationarity == "stationary")) p.stationarity = state;
         // Only probe runs in linear response give a mobility: a probe that changes the unperturbed
         // dynamics measures a non-linear response, whatever its error bar.
         std::vector<Measured> mobility, temperature, mobilityLarge, mobilitySmall, temperatureLarge, temperatureSmall;
@@ -205,7 +213,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             addRow(s, "chi_z (mean over the linear probe runs)", p.friction, p.phi, p.rate, "all", p.mobility);
             addRow(s, "T_eff (mean over the linear probe runs)", p.friction, p.phi, p.rate, "all", p.effective);
         }
-        s.grid.push_back(p);
+        if (p.stationarity.rfind("not stationary", 0) == 0) s.notStationary.push_back(p);
+        else s.grid.push_back(p);
     }
 
     for (const ManifestEntry& e : manifest) {

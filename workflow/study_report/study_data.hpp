@@ -6,6 +6,7 @@
 
 #include "block_correlation.hpp"
 #include "diffusive_regime.hpp"
+#include "stationarity.hpp"
 #include "linear_response.hpp"
 #include "manifest.hpp"
 #include "result_file.hpp"
@@ -38,6 +39,7 @@ struct GridPoint {
     Measured effectiveLarge, effectiveSmall;  ///< T_eff per species, mean over the linear probe runs [J]
     double largeDiameter = 0.0;       ///< d_L of the runs [m]
     std::string regime = "not checked"; ///< of the unperturbed runs' D_z (diffusiveRegime; the worst seed)
+    std::string stationarity = "not checked"; ///< of the unperturbed runs' σ_xy, P, E (stationarity; the worst seed)
     std::vector<ProbeRun> probes;     ///< every probe run, used or not
     int linearProbes = 0;             ///< how many of them entered chi_z and T_eff
     /// Where the block means behind stress, pressure or kineticAll were correlated (their errors
@@ -113,6 +115,9 @@ struct Fitted {
 struct StudyData {
     int errorBlocks = 8;              ///< the fewest time blocks behind a grid run's errors (8 where runs predate error_blocks)
     std::vector<GridPoint> grid;
+    /// Grid points whose unperturbed run is not stationary: kept for claims.md's list with the
+    /// reason, and out of `grid`, so that they enter no verdict.
+    std::vector<GridPoint> notStationary;
     std::vector<FlowFit> flows;
     std::vector<Scan> scans;
     std::vector<IsfRun> isf;

@@ -85,6 +85,17 @@ double lagOneAutocorrelation(std::span<const double> series)
     return squares > 0.0 ? products / squares : kNaN;
 }
 
+Estimate firstBlockDeviation(std::span<const double> series)
+{
+    const std::size_t n = series.size();
+    if (n < 4)
+        return {kNaN, kNaN, static_cast<Index>(n)};
+    const double* rest = series.data() + 1;
+    const double spread = gsl_stats_sd(rest, 1, n - 1);
+    return {series[0] - gsl_stats_mean(rest, 1, n - 1), spread * std::sqrt(1.0 + 1.0 / static_cast<double>(n - 1)),
+            static_cast<Index>(n)};
+}
+
 Estimate estimateFromBlocks(std::span<const double> series, Index nBlocks)
 {
     const Index n = static_cast<Index>(series.size());

@@ -70,6 +70,14 @@ private:
 /// @return NaN for fewer than 3 values, or when all values are equal (no spread to correlate)
 double lagOneAutocorrelation(std::span<const double> series);
 
+/// The first value of a series against the rest: b₀ − mean(b₁ … b_{n−1}), with the standard error
+/// s·sqrt(1 + 1/(n − 1)) of that difference for a stationary series (s the sample standard
+/// deviation of b₁ … b_{n−1}; the difference over it is then Student t with n − 2 degrees of
+/// freedom). Applied to block means it asks whether the start-up transient is over when the
+/// measurement begins: a residue of it sits in the first block.
+/// @return mean NaN for fewer than 4 values (the rest needs a spread); `blocks` = n
+Estimate firstBlockDeviation(std::span<const double> series);
+
 /// Splits series into nBlocks contiguous blocks of floor(n/nBlocks) samples and returns the mean of
 /// the block means with sd(block means)/sqrt(nBlocks). The n mod nBlocks samples left over are
 /// dropped at the START of the series, so the most recent data are kept (the start is where any
