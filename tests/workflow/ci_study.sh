@@ -79,7 +79,7 @@ check "$checked table entries equal their HDF5 dataset or summary.json entry, $d
 claimRows() { awk '/^## The probe runs/ { exit } /^\| [^-c]/' "$report/claims.md" 2> /dev/null; }
 claims=$(claimRows | wc -l)
 badverdict=$(claimRows | grep -vcE '\*\*(reproduced|refuted|inconclusive)')
-probes=$(awk '/^## The probe runs/ { on = 1; next } on && /^\| fric/ && !/^\| friction \|/' "$report/claims.md" | wc -l)
+probes=$(awk '/^## The probe runs/ { on = 1; next } /^## / { on = 0 } on && /^\| fric/ && !/^\| friction \|/' "$report/claims.md" | wc -l)
 check "claims.md lists every probe run of the grid with its linear-response check ($probes rows, 8 probe runs)" '[ "$probes" -eq 8 ]'
 check "claims.md holds >= 12 claims, each with a verdict ($claims rows, $badverdict without)" \
     '[ "${claims:-0}" -ge 12 ] && [ "$badverdict" -eq 0 ]'
