@@ -212,6 +212,13 @@ TEST(Claims, TheYieldStressIsReadFromThePlateauWhereTheFitFails)
     const char* hb = "Herschel-Bulkley";
     EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictional", "0.6623", 0.02)), hb).at(0).verdict, "reproduced");
     EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictional", "0.6623", 1.0)), hb).at(0).verdict, "refuted");
+    // a fit that "converged" to a degenerate exponent is read by the plateau too
+    study::StudyData degenerate = stressGrid("frictional", "0.6623", 1.0);
+    degenerate.flows[0].yieldStress = {6.66e7, 2e6, "Pa", ""};
+    degenerate.flows[0].exponent = {14.0, 6.1e13, "1", ""};
+    const auto row = rowsOf(study::evaluateClaims(degenerate), hb).at(0);
+    EXPECT_EQ(row.verdict, "refuted") << row.statistic; // σ ∝ γ̇: no plateau, whatever σ_0 the degenerate fit gives
+    EXPECT_NE(row.statistic.find("degenerate"), std::string::npos) << row.statistic;
     // at frictionless 0.6428 the claim is the absence of a plateau
     const char* none = "frictionless φ = 0.6428";
     EXPECT_EQ(rowsOf(study::evaluateClaims(stressGrid("frictionless", "0.6428", 1.0)), none).at(0).verdict, "reproduced");

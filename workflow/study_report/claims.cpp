@@ -669,7 +669,12 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
     bool seen = false;
     for (const FlowFit& f : s.flows) {
         const Measured& y = f.yieldStress;
-        const bool ok = std::isfinite(y.value) && std::isfinite(y.error) && y.error > 0.0;
+        // A fit counts only with a shear-thinning exponent it determines: on a plateau the
+        // optimiser can trade σ_0 against A γ̇^n and stop at a degenerate n (frictional 0.6623 of
+        // the first claims study: n = 14 ± 6·10¹³, A = 3·10⁻⁶⁵).
+        const Measured& n = f.exponent;
+        const bool determined = std::isfinite(n.value) && std::isfinite(n.error) && n.value > 0.0 && n.value <= 2.0 && n.error < n.value;
+        const bool ok = std::isfinite(y.value) && std::isfinite(y.error) && y.error > 0.0 && determined;
         const Plateau plateau = stressPlateau(s, f.friction, f.phi);
         if (f.friction == "frictionless" && f.phi == "0.6428") {
             seen = true;
@@ -702,7 +707,9 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
                 c.verdict = t > tOneSided() ? "reproduced" : (t < -tOneSided() ? "refuted" : "inconclusive");
             } else {
                 // The paper's own criterion where the fit cannot separate σ_0 from A γ̇^n.
-                c.statistic = "the fit did not converge (σ_xy flatter than any power); the paper's criterion instead: ";
+                c.statistic = std::string(std::isfinite(y.value) ? "the fit is degenerate (n not in (0, 2] or not determined)"
+                                                                 : "the fit did not converge") +
+                              " (σ_xy flatter than any power); the paper's criterion instead: ";
                 if (plateau.verdict.empty()) {
                     c.verdict = "inconclusive";
                     c.statistic += "neither a plateau nor its absence";
