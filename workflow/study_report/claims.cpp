@@ -698,7 +698,8 @@ void yieldStress(const StudyData& s, std::vector<Claim>& out)
         if (std::stod(f.phi) >= 0.6623) {
             Claim c{"Herschel-Bulkley σ_xy = σ_0 + A γ̇^n above jamming", "a yield stress σ_0 > 0, seen as a plateau of σ_xy",
                     ok ? "σ_0 = " + withError(y) + ", A = " + withError(f.consistency) + ", n = " + withError(f.exponent)
-                       : "no Herschel-Bulkley fit; " + plateau.text,
+                       : (std::isfinite(y.value) ? "a degenerate Herschel-Bulkley fit (σ_0 = " + withError(y) + ", n = " + withError(n) + "); "
+                                                 : "no Herschel-Bulkley fit; ") + plateau.text,
                     "flow_curves, " + f.friction + " φ = " + f.phi, "", "", NAN, ""};
             if (ok) {
                 const double t = y.value / y.error;
