@@ -279,7 +279,7 @@ TEST(Claims, ASubDiffusivePointDecidesNothing)
     EXPECT_EQ(rowsOf(study::evaluateClaims(s), "\"the zeroth law\"").at(0).verdict, "inconclusive");
 }
 
-TEST(Claims, TheDegreesOfFreedomComeFromTheFewestErrorBlocks)
+TEST(Claims, TheDegreesOfFreedomComeFromTheRowsOwnRuns)
 {
     // D_s/D_l = 1.233 + 2.6σ: beyond t(7 dof) = 2.36, within t(3 dof) = 3.18
     study::StudyData s = grid("frictional", "0.7251", 0.0, 0.05);
@@ -290,10 +290,14 @@ TEST(Claims, TheDegreesOfFreedomComeFromTheFewestErrorBlocks)
         p.diffusionSmall.error = std::sqrt(std::pow(error / ratio, 2) - 1e-4) * p.diffusionSmall.value;
     }
     EXPECT_EQ(rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0).verdict, "refuted");
-    s.errorBlocks = 4;
+    // 4 blocks at the row's point (the fastest rate): t with 3 dof
+    s.grid.back().errorBlocks = 4;
     const auto row = rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0);
     EXPECT_EQ(row.verdict, "reproduced") << row.statistic;
     EXPECT_NE(row.statistic.find("3 dof"), std::string::npos) << row.statistic;
+    // fewer blocks at another point do not change this row's test
+    s.grid.front().errorBlocks = 2;
+    EXPECT_NE(rowsOf(study::evaluateClaims(s), "D_s/D_l").at(0).statistic.find("3 dof"), std::string::npos);
 }
 
 TEST(Claims, TheKineticRowsCarryTheDampingsChangeOfTheirExponent)

@@ -53,6 +53,15 @@ std::string number(double x, int digits = 3)
 
 std::string dofText() { return number(degreesOfFreedom) + " dof"; }
 
+/// Sets the degrees of freedom for the tests of one row and restores the group's on leaving.
+struct RowDegreesOfFreedom {
+    explicit RowDegreesOfFreedom(double dof) : saved(degreesOfFreedom) { degreesOfFreedom = dof; }
+    ~RowDegreesOfFreedom() { degreesOfFreedom = saved; }
+    RowDegreesOfFreedom(const RowDegreesOfFreedom&) = delete;
+    RowDegreesOfFreedom& operator=(const RowDegreesOfFreedom&) = delete;
+    double saved;
+};
+
 std::string withError(double value, double error, const std::string& unit = "")
 {
     std::string out = number(value) + " ± " + number(error, 2);
@@ -226,6 +235,11 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
             any = true;
             std::string rates;
             const Slope slope = logSlope(s, friction, phi, [](const GridPoint& p) { return ifDiffusive(p, p.effective); }, rates);
+            // t with the fewest time blocks of the rates fitted, less one
+            int blocks = 8;
+            for (const GridPoint& p : s.grid)
+                if (p.friction == friction && p.phi == phi) blocks = std::min(blocks, p.errorBlocks);
+            const RowDegreesOfFreedom dof(blocks - 1.0);
             Claim c{claim, paper, "", friction + " φ = " + phi + (rates.empty() ? "" : " (" + rates + ")"), "", "", NAN, ""};
             if (slope.points < 3) {
                 c.ours = "T_eff resolved at " + std::to_string(slope.points) + " rates: " + valuesByRate(s, friction, phi, &GridPoint::effective) +
@@ -258,14 +272,17 @@ void zerothLaw(const StudyData& s, std::vector<Claim>& out)
 {
     double chi2 = 0.0, sumW = 0.0, sumRatio = 0.0;
     std::vector<double> ratios;
-    int k = 0;
+    int k = 0, fewest = 1 << 20, most = 0;
     std::string points;
     for (const GridPoint& p : s.grid) {
         if (subDiffusive(p) || !resolved(p.effectiveLarge) || !resolved(p.effectiveSmall)) continue;
-        // Each difference is a t with the Einstein route's degrees of freedom: its normal quantile
-        // enters χ², so that errors from a few blocks do not make χ² anti-conservative.
+        // Each difference is a t with its point's degrees of freedom (fewest time blocks less one):
+        // its normal quantile enters χ², so that errors from a few blocks do not make χ²
+        // anti-conservative.
         const double t = (p.effectiveLarge.value - p.effectiveSmall.value) / std::hypot(p.effectiveLarge.error, p.effectiveSmall.error);
-        const double z = gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(t, degreesOfFreedom));
+        const double z = gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(t, p.errorBlocks - 1.0));
+        fewest = std::min(fewest, p.errorBlocks - 1);
+        most = std::max(most, p.errorBlocks - 1);
         chi2 += z * z;
         const Measured r = ratioOf(p.effectiveLarge, p.effectiveSmall);
         ratios.push_back(r.value);
@@ -288,8 +305,9 @@ void zerothLaw(const StudyData& s, std::vector<Claim>& out)
         c.ours = "T_eff,l/T_eff,s: median " + number(median) + " over " + std::to_string(k) + " points (inverse-variance mean " +
                  withError(sumRatio / sumW, 1.0 / std::sqrt(sumW)) + ")";
         c.pValue = gsl_cdf_chisq_Q(chi2, k);
-        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points (each a t with " +
-                      dofText() + " mapped to its normal quantile; probe runs in linear response only), p = " + number(c.pValue, 2);
+        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points (each a t with its point's " +
+                      (fewest == most ? std::to_string(fewest) : std::to_string(fewest) + "-" + std::to_string(most)) +
+                      " dof mapped to its normal quantile; probe runs in linear response only), p = " + number(c.pValue, 2);
         c.verdict = c.pValue >= kAlpha ? "reproduced" : "refuted";
     }
     out.push_back(c);
@@ -314,6 +332,7 @@ void speciesRatio(const StudyData& s, std::vector<Claim>& out, const std::string
         out.push_back(missing(claim, paper, "no " + friction + " run"));
         return;
     }
+    const RowDegreesOfFreedom dof(p->errorBlocks - 1.0);
     const Measured r = ratioOf(p->*small, p->*large);
     Claim c{claim, paper, withError(r), pointName(*p) + (p->phi == phi ? "" : " (the paper's φ = " + phi + " is not in the grid)"), "", "", NAN, ""};
     if (subDiffusive(*p)) {
@@ -356,6 +375,7 @@ void reducedDiffusion(const StudyData& s, std::vector<Claim>& out)
                        "D_z is not a long-time slope at any rate" + subDiffusiveRates(s, "frictionless", "0.7251"), NAN, ""});
         return;
     }
+    const RowDegreesOfFreedom dof(slowest->errorBlocks - 1.0);
     const double scale = slowest->shearRate.value * slowest->largeDiameter * slowest->largeDiameter;
     const Measured d{slowest->diffusionLarge.value / scale, slowest->diffusionLarge.error / scale, "1", ""};
     Claim c{claim, paper, withError(d) + " at the slowest diffusive rate (all rates: " + all + ")", pointName(*slowest), "", "", NAN, ""};
@@ -804,6 +824,18 @@ void edwards(const StudyData& s, std::vector<Claim>& out)
     }
 }
 
+/// The range of the Einstein route's degrees of freedom over the grid points, "2-3".
+std::string einsteinDofRange(const StudyData& s)
+{
+    int fewest = 1 << 20, most = 0;
+    for (const GridPoint& p : s.grid) {
+        fewest = std::min(fewest, p.errorBlocks - 1);
+        most = std::max(most, p.errorBlocks - 1);
+    }
+    if (most == 0) return std::to_string(s.errorBlocks - 1);
+    return fewest == most ? std::to_string(fewest) : std::to_string(fewest) + "-" + std::to_string(most);
+}
+
 /// The header's sentence on the block means behind the errors of T_K, σ_xy and P.
 std::string blockCheck(const StudyData& s)
 {
@@ -956,10 +988,10 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
     }
     md << "# What the paper claims and what we find (study `" << studyName << "`)\n\n"
        << "Written by study_report from the study's result files. Errors are standard errors; every verdict is a test at "
-          "95% confidence, named in its row, against Student's t with "
-       << study.errorBlocks - 1
-       << " degrees of freedom for D_z, χ_z and T_eff (the fewest time blocks behind the study's errors of the Einstein "
-          "route, less one; 8 blocks, shear_md's most, where the runs do not record error_blocks), the ISF run's own, and "
+          "95% confidence, named in its row, against Student's t with the degrees of freedom of the runs it rests on: for "
+          "D_z, χ_z and T_eff the fewest time blocks behind their errors less one ("
+       << einsteinDofRange(study)
+       << " here; 8 blocks, shear_md's most, where the runs do not record error_blocks), the ISF run's own, and "
        << kObservableBlocks - 1 << " for the block averages of T_K, σ_xy and P; a number with a relative error above 50% decides nothing (inconclusive). "
           "A probe run counts only in linear response: D_z under the probe within "
        << static_cast<int>(100 * kLinearTolerance)

@@ -86,6 +86,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     struct Runs {
         std::vector<Measured> rate, diffusion, stress, large, small, all, inertial;
         std::vector<std::string> correlated; ///< block means found correlated (seed, observable, r1)
+        int errorBlocks = 0;                 ///< the fewest error_blocks (>= 2) of its runs; 0: none recorded
         bool blocksChecked = false;
         std::vector<Measured> pressure, diffusionLarge, diffusionSmall;
         std::map<std::string, Measured> unperturbedDiffusion; ///< D_z of F0 by seed
@@ -110,6 +111,10 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         }
         if (!runs.count(key)) order.push_back(key);
         Runs& r = runs[key];
+        if (f.has("/results/all/error_blocks")) {
+            const int blocks = static_cast<int>(f.scalar("/results/all/error_blocks").value);
+            if (blocks >= 2 && (r.errorBlocks == 0 || blocks < r.errorBlocks)) r.errorBlocks = blocks;
+        }
         const std::string label = " (seed " + e.seed + ")";
         if (std::stod(e.force) == 0.0) {
             r.blocksChecked = f.has("/results/sigma_xy_block_lag1");
@@ -171,6 +176,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         p.diffusionSmall = pooled(r.diffusionSmall);
         p.largeDiameter = r.largeDiameter;
         p.correlatedBlocks = r.correlated;
+        if (r.errorBlocks >= 2) p.errorBlocks = r.errorBlocks;
         p.blocksChecked = r.blocksChecked;
         // The worst seed decides: one sub-diffusive run makes the pooled D_z a mix of regimes.
         for (const std::string& regime : r.regimes)

@@ -42,6 +42,7 @@ struct GridPoint {
     std::string stationarity = "not checked"; ///< of the unperturbed runs' σ_xy, P, E (stationarity; the worst seed)
     std::vector<ProbeRun> probes;     ///< every probe run, used or not
     int linearProbes = 0;             ///< how many of them entered chi_z and T_eff
+    int errorBlocks = 8;              ///< the fewest time blocks behind the errors of its runs' D_z, chi_z (8 where not recorded)
     /// Where the block means behind stress, pressure or kineticAll were correlated (their errors
     /// above are then widened): "sigma_xy: r1 = … of n blocks, error x…"; empty where they were not.
     std::vector<std::string> correlatedBlocks;
