@@ -132,6 +132,16 @@ add_test(NAME cli.random_kills_anneal
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
 set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.relax_after_resume cli.stages cli.cmake_package cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
                      cli.random_kills_anneal PROPERTIES LABELS cli TIMEOUT 300)
+# Real clients read what we write: Debian's python3 (not a virtualenv's) with python3-ase and
+# python3-h5py (scripts/install-deps).
+find_program(GRANTHERM_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT GRANTHERM_DEBIAN_PYTHON)
+  find_program(GRANTHERM_DEBIAN_PYTHON NAMES python3)
+endif()
+add_test(NAME clients.ase
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/ase_client.sh $<TARGET_FILE:shear_md> ${GRANTHERM_DEBIAN_PYTHON}
+                 ${CMAKE_CURRENT_BINARY_DIR}/clients_ase)
+set_tests_properties(clients.ase PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME validation.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2
                  /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})

@@ -514,7 +514,7 @@ TEST(Extxyz, FrameParsesBackWithLatticeAndLabVelocities)
     EXPECT_TRUE(test::approxRelative(lattice[3], xy, kRoundoff, kLength.x())) << lattice[3];
     EXPECT_EQ(lattice[4], kLength.y());
     EXPECT_EQ(lattice[8], kLength.z());
-    EXPECT_EQ(comment.at("Properties"), "species:S:1:pos:R:3:radius:R:1:velo:R:3:omega:R:3");
+    EXPECT_EQ(comment.at("Properties"), "species:S:1:pos:R:3:radius:R:1:velo:R:3:omega:R:3:size_class:S:1");
     EXPECT_EQ(comment.at("pbc"), "T T T");
     EXPECT_EQ(comment.at("step"), "100");
     EXPECT_EQ(std::stod(comment.at("time")), 100 * kTimeStep);
@@ -525,8 +525,11 @@ TEST(Extxyz, FrameParsesBackWithLatticeAndLabVelocities)
         std::istringstream row(lines[static_cast<std::size_t>(i) + 2]);
         std::string species;
         row >> species;
-        EXPECT_EQ(species, ps.species[i] == core::kLarge ? "large" : "small");
-        const std::vector<double> fields = numbers(row.str().substr(species.size()));
+        EXPECT_EQ(species, "X") << "a chemical symbol (the dummy element), which ASE accepts";
+        const std::string rest = row.str().substr(species.size());
+        const std::size_t last = rest.find_last_of(' ');
+        EXPECT_EQ(rest.substr(last + 1), ps.species[i] == core::kLarge ? "large" : "small");
+        const std::vector<double> fields = numbers(rest.substr(0, last));
         ASSERT_EQ(fields.size(), 10U);
         for (int a = 0; a < 3; ++a) {
             EXPECT_EQ(fields[static_cast<std::size_t>(a)], ps.position(a, i)) << "%.17g round trip";
@@ -552,7 +555,7 @@ TEST(Extxyz, AppendAddsFramesAndNoRotationDropsOmega)
     ASSERT_EQ(lines.size(), 10U);
     EXPECT_EQ(lines[5], "3");
     EXPECT_EQ(parseComment(lines[6]).at("step"), "1");
-    EXPECT_EQ(parseComment(lines[1]).at("Properties"), "species:S:1:pos:R:3:radius:R:1:velo:R:3");
+    EXPECT_EQ(parseComment(lines[1]).at("Properties"), "species:S:1:pos:R:3:radius:R:1:velo:R:3:size_class:S:1");
     core::io::writeExtendedXyz(path, ps, box, 0.0, 2, 2e-7, false);
     EXPECT_EQ(readLines(path).size(), 5U) << "append = false replaces the file";
 }

@@ -39,6 +39,7 @@ std::string frameText(const ParticleSystem& particles, const Box& box, double sh
     }
     text += "\" Properties=species:S:1:pos:R:3:radius:R:1:velo:R:3";
     if (rotation) text += ":omega:R:3";
+    text += ":size_class:S:1";
     text += " pbc=\"T T T\" time=" + number(time) + " step=" + std::to_string(step) +
             " strain=" + number(box.strain()) + " shear_rate=" + number(shearRate) + "\n";
 
@@ -49,14 +50,16 @@ std::string frameText(const ParticleSystem& particles, const Box& box, double sh
         text += number(value);
     };
     for (Index i = 0; i < n; ++i) {
-        text += particles.species[i] == kLarge ? "large" : "small";
+        // `species` is read as a chemical symbol (ASE fails on anything else): X, the dummy
+        // element, for every grain; the size class is the last column.
+        text += 'X';
         for (int a = 0; a < 3; ++a) field(particles.position(a, i));
         field(particles.radius[i]);
         for (int a = 0; a < 3; ++a) field(lab(a, i));
         if (rotation) {
             for (int a = 0; a < 3; ++a) field(particles.angularVelocity(a, i));
         }
-        text += '\n';
+        text += particles.species[i] == kLarge ? " large\n" : " small\n";
     }
     return text;
 }
