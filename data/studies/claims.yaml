@@ -1,6 +1,6 @@
 # The paper's claims, each tested (docs/paper-claims.md), on the audited protocol (issue 25):
 # probes scaled by the sheared pressure, a discarded start-up, a fit window of fixed strain.
-# Four phi across jamming, both frictions, four rates over 2 decades of inertial number
+# Five phi across jamming (0.6104, the paper's chi_s/chi_l state, to 0.7251), both frictions, four rates over 2 decades of inertial number
 # (I = 1e-3 ... 1e-1), the unperturbed run and two probe forces at each point (T_eff = D/chi),
 # N = 500. The frictional packings are made frictionless and friction is switched on for the
 # shear (prepare_friction: "0"), so the frictional states below frictional jamming exist and
