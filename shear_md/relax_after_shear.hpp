@@ -6,19 +6,15 @@
 
 #include "results.hpp"
 
-#include "core/io/checkpoint.hpp"
 #include "core/io/h5_file.hpp"
 #include "core/observe/thermo.hpp"
 #include "core/prepare/cursor_counters.hpp"
 #include "core/prepare/packing.hpp"
 #include "core/simulation.hpp"
 
-#include <chrono>
-#include <functional>
 #include <map>
 #include <optional>
 #include <string>
-#include <utility>
 
 namespace shear_md {
 
@@ -78,23 +74,6 @@ RelaxedState relaxAfterShear(core::Simulation<Law>& sim, const core::contact::Ma
     r.unjammed = r.pressure < 1e-9 * material.effectiveModulus();
     r.time = relaxed.time - cursor.relaxStart;
     return r;
-}
-
-/// The checkpoint callback of the relaxation: as core::prepare::periodicCheckpoint (at most one
-/// checkpoint every `interval` wall seconds since `last`, after `flushOutput()`), with stage 2.
-template <class Law>
-core::prepare::PreparationCheckpoint relaxationCheckpoint(const core::Simulation<Law>& sim, std::string path, double interval,
-                                                         std::chrono::steady_clock::time_point& last,
-                                                         std::function<void()> flushOutput)
-{
-    return [&sim, path = std::move(path), interval, &last, flush = std::move(flushOutput)](const core::prepare::PreparationCursor& c) {
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < interval) return;
-        flush();
-        std::map<std::string, double> counters = core::prepare::countersOf(c);
-        counters["stage"] = kRelaxationStage;
-        core::io::writeCheckpointFile(path, sim.state(), counters);
-        last = std::chrono::steady_clock::now();
-    };
 }
 
 /// Writes /results/relaxed/* (single states: error 0).

@@ -462,8 +462,8 @@ private:
             cursor = *resumedCursor;
         else
             stopShear(sim, config_.protocol.dampingTime, tau_);
-        const auto checkpoint = relaxationCheckpoint(sim, checkpointPath(), config_.checkpointInterval, lastCheckpoint_,
-                                                     [&] { writer_->flush(); });
+        const auto checkpoint = prepare::periodicCheckpoint(sim, checkpointPath(), config_.checkpointInterval, lastCheckpoint_,
+                                                            [&] { writer_->flush(); }, kRelaxationStage);
         const auto report = [&](const char* stage, double f) { progress_(stage, f); };
         const RelaxedState r = relaxAfterShear(sim, config_.material, tau_, config_.protocol, cursor, report, checkpoint);
         progress_.done();

@@ -65,16 +65,20 @@ inline PreparationCursor cursorOf(const std::map<std::string, double>& m)
 
 /// The checkpoint callback of a preparation: at most one checkpoint file every `interval` seconds
 /// of wall time since `last` (which it updates; a program keeps one clock for all its stages),
-/// each written after `flushOutput()` so that the output file can be reopened on resume.
+/// each written after `flushOutput()` so that the output file can be reopened on resume. `stage`
+/// is the counter "stage" it writes: 0 for a preparation, another for a program's own relaxation
+/// stage that reuses the preparation's cursor (shear_md's relaxation after the shear: 2).
 template <class Law>
 PreparationCheckpoint periodicCheckpoint(const Simulation<Law>& sim, std::string path, double interval,
                                          std::chrono::steady_clock::time_point& last,
-                                         std::function<void()> flushOutput)
+                                         std::function<void()> flushOutput, double stage = 0.0)
 {
-    return [&sim, path = std::move(path), interval, &last, flush = std::move(flushOutput)](const PreparationCursor& c) {
+    return [&sim, path = std::move(path), interval, &last, flush = std::move(flushOutput), stage](const PreparationCursor& c) {
         if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < interval) return;
         flush();
-        io::writeCheckpointFile(path, sim.state(), countersOf(c));
+        std::map<std::string, double> counters = countersOf(c);
+        counters["stage"] = stage;
+        io::writeCheckpointFile(path, sim.state(), counters);
         last = std::chrono::steady_clock::now();
     };
 }
