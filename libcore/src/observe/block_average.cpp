@@ -70,19 +70,10 @@ Estimate BlockAverage::estimate() const noexcept
 
 double lagOneAutocorrelation(std::span<const double> series)
 {
-    const std::size_t n = series.size();
-    if (n < 3)
+    // GSL's estimator is the one documented in the header; only the degenerate cases are ours.
+    if (series.size() < 3 || gsl_stats_variance(series.data(), 1, series.size()) == 0.0)
         return kNaN;
-    const double mean = sum(series) / static_cast<double>(n);
-    double squares = 0.0;
-    double products = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double d = series[i] - mean;
-        squares += d * d;
-        if (i + 1 < n)
-            products += d * (series[i + 1] - mean);
-    }
-    return squares > 0.0 ? products / squares : kNaN;
+    return gsl_stats_lag1_autocorrelation(series.data(), 1, series.size());
 }
 
 Estimate firstBlockDeviation(std::span<const double> series)
