@@ -442,33 +442,40 @@ std::vector<GridPoint> dampingPoints(const StudyData& s, const std::string& fric
     return out;
 }
 
-/// T_K's exponent over the fastest two rates (`top`) or all but the fastest, at the scenes' damping
-/// and at the second damping ratio where it was run; with the damping's effect on it.
+/// The rates a T_K exponent is fitted over: the paper's high-rate regime (the two fastest), its
+/// jammed low-rate regime (all but the fastest), or every rate.
+enum class KineticRegime { kTop, kLow, kAll };
+
+/// T_K's exponent in one regime at the scenes' damping and at the second damping ratio where it
+/// was run, with the rates of the fit.
 struct KineticExponent {
     Slope scene, second;
-    std::string zeta; ///< the second damping ratio ("" where not run)
+    std::string zeta;  ///< the second damping ratio ("" where not run)
+    std::string rates; ///< "r = …" of the scenes' fit
 };
 
-KineticExponent kineticExponent(const StudyData& s, const std::string& friction, const std::string& phi, bool top)
+KineticExponent kineticExponent(const StudyData& s, const std::string& friction, const std::string& phi, KineticRegime regime)
 {
     KineticExponent e;
-    const auto regime = [&](std::vector<const GridPoint*> points) {
-        if (points.size() < 3) return Slope{};
-        if (top) points.erase(points.begin(), points.end() - 2);
-        else points.pop_back();
-        return localSlope(points, &GridPoint::kineticAll);
+    const auto slice = [regime](std::vector<const GridPoint*> points) {
+        if (points.size() < 3) return std::vector<const GridPoint*>{};
+        if (regime == KineticRegime::kTop) points.erase(points.begin(), points.end() - 2);
+        else if (regime == KineticRegime::kLow) points.pop_back();
+        return points;
     };
-    e.scene = regime(byRate(s, friction, phi));
+    const auto scene = slice(byRate(s, friction, phi));
+    e.scene = localSlope(scene, &GridPoint::kineticAll);
+    e.rates = ratesOf(scene);
     const std::vector<GridPoint> damped = dampingPoints(s, friction, phi, e.zeta);
     std::vector<const GridPoint*> pointers;
     for (const GridPoint& p : damped) pointers.push_back(&p);
-    e.second = regime(pointers);
+    e.second = localSlope(slice(pointers), &GridPoint::kineticAll);
     return e;
 }
 
 /// What a T_K row says of the damping: the exponent at the second damping ratio and the change,
 /// at this φ or, where it was not run here, at the frictional φ where it was.
-std::string dampingSensitivity(const StudyData& s, const std::string& phi, bool top)
+std::string dampingSensitivity(const StudyData& s, const std::string& phi, KineticRegime regime)
 {
     const std::string model = "; the damping: normal-only viscous, ζ = 0.2 (the paper gives none); ";
     const auto change = [](const KineticExponent& e) {
@@ -476,10 +483,10 @@ std::string dampingSensitivity(const StudyData& s, const std::string& phi, bool 
         return "at ζ = " + e.zeta + ": " + withError(e.second.value, e.second.error) + ", a change of " + withError(d, err) + " (" +
                tText(d / err) + ")";
     };
-    const KineticExponent here = kineticExponent(s, "frictional", phi, top);
+    const KineticExponent here = kineticExponent(s, "frictional", phi, regime);
     if (!here.zeta.empty() && std::isfinite(here.second.error)) return model + change(here);
     for (const std::string& other : phisOf(s, "frictional")) {
-        const KineticExponent e = kineticExponent(s, "frictional", other, top);
+        const KineticExponent e = kineticExponent(s, "frictional", other, regime);
         if (!e.zeta.empty() && std::isfinite(e.second.error)) return model + "not run at this φ; at φ = " + other + " " + change(e);
     }
     return model + "a second damping model not run, so its influence on this exponent is not measured";
@@ -529,7 +536,7 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
         if (points.size() < 3) continue;
         const std::vector<const GridPoint*> top(points.end() - 2, points.end()), low(points.begin(), points.end() - 1);
         {
-            const Slope e = kineticExponent(s, "frictional", phi, true).scene;
+            const Slope e = kineticExponent(s, "frictional", phi, KineticRegime::kTop).scene;
             Claim c{"T_K ∝ γ̇^1.26 \"at high shear rates\" with friction", "1.26 (where T_K no longer depends on φ)",
                     std::isfinite(e.value) ? withError(e.value, e.error) : "—",
                     "frictional φ = " + phi + " (the two fastest rates, " + ratesOf(top) + ")", "", "", NAN, ""};
@@ -540,11 +547,11 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
             } else {
                 c.verdict = compare({e.value, e.error, "1", ""}, 1.26, std::isfinite(e.error) && e.error < 0.5, c.statistic, c.pValue);
             }
-            c.statistic += dampingSensitivity(s, phi, true);
+            c.statistic += dampingSensitivity(s, phi, KineticRegime::kTop);
             out.push_back(c);
         }
         {
-            const Slope e = kineticExponent(s, "frictional", phi, false).scene;
+            const Slope e = kineticExponent(s, "frictional", phi, KineticRegime::kLow).scene;
             std::string stateText;
             const std::string state = shearState(s, "frictional", phi, stateText);
             Claim c{"T_K exponent 0.61-1.01 in the jammed states, with friction", "0.61-1.01 (density dependent)",
@@ -566,7 +573,7 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
                                                  : "; jammed under shear not established (" + stateText + "), tested as the others");
                 c.verdict = below > tTwoSided() || above > tTwoSided() ? "refuted" : "reproduced";
             }
-            c.statistic += dampingSensitivity(s, phi, false);
+            c.statistic += dampingSensitivity(s, phi, KineticRegime::kLow);
             out.push_back(c);
         }
     }
@@ -885,21 +892,16 @@ void writeDampingTable(std::ostream& md, const StudyData& s)
     for (const DampingPoint& d : s.damping)
         if (std::find(states.begin(), states.end(), std::pair{d.friction, d.phi}) == states.end()) states.emplace_back(d.friction, d.phi);
     for (const auto& [friction, phi] : states) {
-        std::string zeta;
-        const std::vector<GridPoint> damped = dampingPoints(s, friction, phi, zeta);
-        std::vector<const GridPoint*> second;
-        for (const GridPoint& p : damped) second.push_back(&p);
-        const auto scene = byRate(s, friction, phi);
-        const auto row = [&](const std::string& regime, std::vector<const GridPoint*> a, std::vector<const GridPoint*> b) {
-            const Slope x = localSlope(a, &GridPoint::kineticAll), y = localSlope(b, &GridPoint::kineticAll);
-            const double d = y.value - x.value, err = std::hypot(x.error, y.error);
-            md << "| " << friction << " | " << phi << " | " << regime << " (" << ratesOf(a) << ") | " << withError(x.value, x.error) << " | "
-               << zeta << " | " << withError(y.value, y.error) << " | " << withError(d, err) << " | " << number(d / err, 2) << " |\n";
-        };
-        if (scene.size() < 3 || second.size() != scene.size()) continue;
-        row("the two fastest rates", {scene.end() - 2, scene.end()}, {second.end() - 2, second.end()});
-        row("all but the fastest", {scene.begin(), scene.end() - 1}, {second.begin(), second.end() - 1});
-        row("all rates", scene, second);
+        for (const auto& [regime, name] : {std::pair{KineticRegime::kTop, "the two fastest rates"},
+                                           std::pair{KineticRegime::kLow, "all but the fastest"},
+                                           std::pair{KineticRegime::kAll, "all rates"}}) {
+            const KineticExponent e = kineticExponent(s, friction, phi, regime);
+            if (!std::isfinite(e.scene.value) || !std::isfinite(e.second.value)) continue;
+            const double d = e.second.value - e.scene.value, err = std::hypot(e.scene.error, e.second.error);
+            md << "| " << friction << " | " << phi << " | " << name << " (" << e.rates << ") | " << withError(e.scene.value, e.scene.error)
+               << " | " << e.zeta << " | " << withError(e.second.value, e.second.error) << " | " << withError(d, err) << " | "
+               << number(d / err, 2) << " |\n";
+        }
     }
 }
 
