@@ -53,12 +53,16 @@ damping:
   points: [{friction: frictional, phi: "0.6623"}, {friction: frictionless, phi: "0.7251"}]
   damping_ratio: "0.05"
 
-# The paper's test of "no yield stress": stop the shear and let the packing relax. The unjammed
-# frictionless 0.6428 against the jammed 0.6623, at the slowest rate, sheared past the start-up.
+# The paper's test of "no yield stress": stop the shear and let the packing relax. Frictionless
+# 0.6428 ("initially in the solid-like state", the paper says, and unjammed by the shear) against
+# the jammed 0.6623, at the slowest rate, sheared past the start-up. Five packings each: whether a
+# packing keeps a residual stress is a property of that packing, and the share that keep one is
+# the statistic (the third claims run had one: jammed, and that decided nothing about the rest).
 relax:
   points: [{friction: frictionless, phi: "0.6428", rate: "1e-4"}, {friction: frictionless, phi: "0.6623", rate: "1e-4"}]
   strain: 2
   samples: 1000
+  seeds: ["1", "2", "3", "4", "5"]
 
 emulsion:                    # the default study's ergodicity test (the zeroth-law and Edwards rows)
   scene: data/scenes/emulsion_N200_phi0.66.ini

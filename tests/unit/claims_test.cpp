@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // The claims table's verdicts on made-up grids whose answer is known: T_eff flat in the rate with
 // 5% errors is "reproduced", T_eff ∝ γ̇ is "refuted", T_eff with 80% errors decides nothing; equal
-// species temperatures pass the zeroth law and a 2:1 split fails it; a pressure ∝ γ̇² (Bagnold, a
+// species temperatures pass the zeroth law and a 2:1 split fails it, and with errors from 3 blocks
+// it refutes equal species at its nominal 5%; a pressure ∝ γ̇² (Bagnold, a
 // fluid) refutes shear-jamming and a rate-independent one reproduces it; a mobility whose probes
-// change D_z decides nothing; T_K exponents are tested in their own regime, the viscosity's as a
+// change D_z decides nothing; T_K exponents are tested in their own regime (a power law still
+// bending has not reached it), the viscosity's as a
 // trend, the yield stress by the plateau of σ_xy; Holm's correction keeps a strong refutation and
 // drops a marginal one; a D_z that is not a long-time slope decides nothing; the T_K rows report
 // a second damping ratio's change of their exponent, and the jammed range skips a fluid state;
-// the relaxation after the shear stops decides "no yield stress"; correlated block means widen
+// the relaxation after the shear stops decides "no yield stress", by the share of packings that
+// keep a residual stress where there are several; correlated block means widen
 // an error by the AR(1) factor.
 #include "claims.hpp"
 #include "study_data.hpp"
@@ -15,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace {
 
@@ -42,6 +46,9 @@ study::StudyData grid(const std::string& friction, const std::string& phi, doubl
         p.effective = m(t, relativeError);
         p.effectiveLarge = m(t, relativeError);
         p.effectiveSmall = m(t * smallOverLarge, relativeError);
+        // one probe run in linear response carrying the species' T_eff (the zeroth law's data)
+        p.probes.push_back({"0.03", "1", m(1.0, 0.05, "1"), "linear", p.effectiveLarge, p.effectiveSmall, 8});
+        p.linearProbes = 1;
         p.pressure = m(1e7 * std::pow(rates[k] / 1e3, pressureSlope) * wiggle, 0.02, "Pa");
         p.diffusionLarge = m(1e-9, 0.05, "m^2/s");
         p.diffusionSmall = m(1.23e-9, 0.05, "m^2/s");
@@ -96,6 +103,46 @@ TEST(Claims, ZerothLawPassesForEqualSpeciesAndFailsForATwoToOneSplit)
     const char* law = "\"the zeroth law\"";
     EXPECT_EQ(rowsOf(study::evaluateClaims(grid("frictional", "0.6623", 0.0, 0.05, 0.0, 1.0)), law).at(0).verdict, "reproduced");
     EXPECT_EQ(rowsOf(study::evaluateClaims(grid("frictional", "0.6623", 0.0, 0.05, 0.0, 2.0)), law).at(0).verdict, "refuted");
+}
+
+/// A probe run's T_eff of one species as the mean of `blocks` block values of unit mean and
+/// spread `spread`, with the standard error of those blocks (as shear_md's block errors).
+study::Measured blockMean(std::mt19937& rng, int blocks, double spread)
+{
+    std::normal_distribution<double> block(1e-6, 1e-6 * spread);
+    double sum = 0.0, sum2 = 0.0;
+    for (int b = 0; b < blocks; ++b) {
+        const double x = block(rng);
+        sum += x;
+        sum2 += x * x;
+    }
+    const double mean = sum / blocks, variance = (sum2 - blocks * mean * mean) / (blocks - 1);
+    return {mean, std::sqrt(variance / blocks), "J", "made up"};
+}
+
+TEST(Claims, ZerothLawRefutesEqualSpeciesAtTheTestsLevelWithErrorsFromThreeBlocks)
+{
+    // Equal species, each run's errors from 3 blocks (the frictional runs of the claims study),
+    // six runs at each of four points: the test must refute about 5% of such studies, not more.
+    // Pooling each point's runs by an inverse-variance mean first (the weights as noisy as the
+    // errors) refuted far more often.
+    std::mt19937 rng(2026);
+    const int studies = 400;
+    int refuted = 0;
+    for (int k = 0; k < studies; ++k) {
+        study::StudyData s = grid("frictional", "0.6623", 0.0, 0.05);
+        for (auto& p : s.grid) {
+            p.probes.clear();
+            for (int run = 0; run < 6; ++run)
+                p.probes.push_back({"0.03", std::to_string(run), m(1.0, 0.05, "1"), "linear", blockMean(rng, 3, 0.2),
+                                    blockMean(rng, 3, 0.2), 3});
+        }
+        refuted += rowsOf(study::evaluateClaims(s), "\"the zeroth law\"").at(0).verdict == "refuted";
+    }
+    // binomial: 5% of 400 = 20 ± 4.4; at most 20 + 3σ. Welch's dof errs on the safe side (9 of 400
+    // when written), but a test that never refutes tests nothing (blocks − 1 dof alone: 0 of 400).
+    EXPECT_LE(refuted, 33) << refuted << " of " << studies;
+    EXPECT_GE(refuted, 4) << refuted << " of " << studies;
 }
 
 TEST(Claims, BagnoldPressureRefutesShearJammingAndAFlatOneReproducesIt)
@@ -165,6 +212,15 @@ TEST(Claims, KineticExponentsAreTestedInTheirOwnRegimeAndOnlyWithFriction)
         EXPECT_EQ(c.verdict, "inconclusive");
         EXPECT_NE(c.statistic.find("high-rate regime"), std::string::npos) << c.statistic;
     }
+    // 1.9 at the slow end, but 1.4 between the two slowest rates (the third claims run's shape):
+    // still bending, so not yet the low-rate regime
+    study::StudyData bending = kineticGrid(1.9, 1.26, 1.0);
+    for (auto& p : bending.grid)
+        if (p.rate == std::string("3e-5")) p.kineticAll = m(p.kineticAll.value * std::pow(1e2 / 3e1, 0.5), 0.02);
+    for (const auto& c : rowsOf(study::evaluateClaims(bending), "T_K exponent 0.61-1.01")) {
+        EXPECT_EQ(c.verdict, "inconclusive") << c.statistic;
+        EXPECT_NE(c.statistic.find("low-rate regime is not reached"), std::string::npos) << c.statistic;
+    }
     // frictionless states get no row of the frictional claims
     EXPECT_TRUE(rowsOf(study::evaluateClaims(grid("frictionless", "0.7251", 0.0, 0.05)), "T_K exponent 0.61-1.01").empty());
 }
@@ -232,6 +288,7 @@ TEST(Claims, AMobilityWithoutALinearProbeDecidesNothing)
         p.mobilitySmall = m(1.64, 0.05, "s/kg"); // 1.64 against 1.27: refuted, were the probes linear
         p.mobilityLarge = m(1.0, 0.05, "s/kg");
         p.probes = {{"0.01", "1", {16.0, 2.0, "1", ""}, "non-linear"}, {"0.03", "1", {114.0, 20.0, "1", ""}, "non-linear"}};
+        p.linearProbes = 0;
     }
     const auto row = rowsOf(study::evaluateClaims(s), "χ_s/χ_l").at(0);
     EXPECT_EQ(row.verdict, "inconclusive");
@@ -356,6 +413,28 @@ TEST(Claims, TheRelaxationAfterTheShearStopsDecidesNoYieldStress)
     const auto none = rowsOf(study::evaluateClaims(stressGrid("frictionless", "0.6428", 1.0)), claim);
     ASSERT_EQ(none.size(), 1u);
     EXPECT_EQ(none[0].verdict, "inconclusive");
+}
+
+TEST(Claims, TheShareOfPackingsThatKeepAResidualStressIsTheStatistic)
+{
+    // five packings at 0.6428: k of them keep 15% of the sheared σ_xy, the rest relax to 0.5%
+    const char* claim = "frictionless φ = 0.6428: σ_xy relaxes to 0";
+    const auto with = [&](int kept) {
+        study::StudyData s = stressGrid("frictionless", "0.6428", 1.0);
+        for (int k = 0; k < 5; ++k)
+            s.relaxations.push_back({"frictionless", "0.6428", "1e-4", m(2e5, 0.05, "Pa"), m(2e6, 0.05, "Pa"),
+                                     {k < kept ? 3e4 : 1e3, 0.0, "Pa", ""}, {1e5, 0.0, "Pa", ""}, false, true, 1e-3,
+                                     std::to_string(k + 1)});
+        return rowsOf(study::evaluateClaims(s), claim).at(0);
+    };
+    const auto all = with(5);
+    EXPECT_EQ(all.verdict, "refuted") << all.statistic;
+    EXPECT_NEAR(all.pValue, 1.0 / 32.0, 1e-12); // 5 of 5 with probability 2^-5 if half kept one
+    EXPECT_NE(all.ours.find("0 of 5 packings relaxed"), std::string::npos) << all.ours;
+    EXPECT_EQ(with(0).verdict, "reproduced") << with(0).statistic;
+    EXPECT_NEAR(with(0).pValue, 1.0, 1e-12);
+    EXPECT_EQ(with(4).verdict, "inconclusive") << with(4).statistic; // P(4 or more of 5) = 6/32
+    EXPECT_EQ(with(1).verdict, "inconclusive") << with(1).statistic;
 }
 
 TEST(Claims, CorrelatedBlockMeansWidenTheErrorByTheAr1Factor)

@@ -25,7 +25,7 @@ GRID_KEYS = {
     "compare": {"anneal", "anneal_shorter", "target_strain", "target_seeds", "discard", "bootstrap"},
     "report": {"parametric"},
     "damping": {"points", "damping_ratio"},
-    "relax": {"points", "strain", "samples"},
+    "relax": {"points", "strain", "samples", "seeds"},
 }
 # Sections a grid study may leave out: the claims they feed then say they were not run.
 OPTIONAL_SECTIONS = {"damping", "relax"}
@@ -306,7 +306,10 @@ if RELAX:
     for (f, p, r) in points(RELAX, "points"):
         if strain_of(RELAX, r, f) <= DISCARD:
             config_error(f"relax.strain is {strain_of(RELAX, r, f)}, not above grid.discard_strain = {DISCARD}")
-RELAXES = [f"{R}/relax/{f}/phi{p}/r{r}_s{s}.h5" for (f, p, r) in (points(RELAX, "points") if RELAX else []) for s in SEED]
+# relax.seeds: one packing per seed (its own preparation), the share of packings that keep a
+# residual stress being the statistic; the grid's seeds where not given
+RELAX_SEED = texts(RELAX["seeds"], "relax.seeds") if "seeds" in RELAX else SEED
+RELAXES = [f"{R}/relax/{f}/phi{p}/r{r}_s{s}.h5" for (f, p, r) in (points(RELAX, "points") if RELAX else []) for s in RELAX_SEED]
 TARGETS += [*DAMPING, *RELAXES]
 
 def relax_minutes(w):
@@ -413,7 +416,7 @@ def manifest_lines():
             for s in SEED:
                 rows.append(("damping", f, p, r, DAMP_ZETA, s, f"{R}/damping/{f}/phi{p}/r{r}/zeta{DAMP_ZETA}_s{s}.h5"))
     for (f, p, r) in (points(RELAX, "points") if RELAX else []):
-        for s in SEED:
+        for s in RELAX_SEED:
             rows.append(("relax", f, p, r, "-", s, f"{R}/relax/{f}/phi{p}/r{r}_s{s}.h5"))
     for r in EMU_RATE:
         for s in SEED:

@@ -19,6 +19,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace study {
 
@@ -267,47 +268,58 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
     if (!any) out.push_back(missing(claim, paper, "no jammed state in the grid"));
 }
 
-/// The zeroth law: large and small particles have the same T_eff.
+/// The zeroth law: large and small particles have the same T_eff. Tested run by run: each probe
+/// run in linear response has its own charges and is independent of the others, and its
+/// difference T_eff,l − T_eff,s over its error is a Student t with that run's blocks less one. The
+/// grid point's inverse-variance mean over its two runs is not such a t: with errors from 3-4
+/// blocks the weights are noisy, the mean follows whichever run drew the smaller error, and its
+/// error is too small (the third claims run: χ² = 46 over 25 points, against 22 over 22 runs).
 void zerothLaw(const StudyData& s, std::vector<Claim>& out)
 {
-    double chi2 = 0.0, sumW = 0.0, sumRatio = 0.0;
+    double chi2 = 0.0;
     std::vector<double> ratios;
-    int k = 0, fewest = 1 << 20, most = 0;
+    int k = 0, fewest = 1 << 20, most = 0, above = 0;
     std::string points;
     for (const GridPoint& p : s.grid) {
-        if (subDiffusive(p) || !resolved(p.effectiveLarge) || !resolved(p.effectiveSmall)) continue;
-        // Each difference is a t with its point's degrees of freedom (fewest time blocks less one):
-        // its normal quantile enters χ², so that errors from a few blocks do not make χ²
-        // anti-conservative.
-        const double t = (p.effectiveLarge.value - p.effectiveSmall.value) / std::hypot(p.effectiveLarge.error, p.effectiveSmall.error);
-        const double z = gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(t, p.errorBlocks - 1.0));
-        fewest = std::min(fewest, p.errorBlocks - 1);
-        most = std::max(most, p.errorBlocks - 1);
-        chi2 += z * z;
-        const Measured r = ratioOf(p.effectiveLarge, p.effectiveSmall);
-        ratios.push_back(r.value);
-        sumW += 1.0 / (r.error * r.error);
-        sumRatio += r.value / (r.error * r.error);
-        ++k;
-        points += (points.empty() ? "" : "; ") + pointName(p);
+        if (subDiffusive(p)) continue;
+        bool named = false;
+        for (const ProbeRun& q : p.probes) {
+            if (q.status != "linear" || !resolved(q.temperatureLarge) || !resolved(q.temperatureSmall)) continue;
+            // Two errors each from the run's blocks: Welch–Satterthwaite degrees of freedom (between
+            // blocks − 1 and twice that). Its normal quantile enters χ², so that errors from a few
+            // blocks make χ² neither anti-conservative nor, with blocks − 1 alone, blind.
+            const double el = q.temperatureLarge.error, es = q.temperatureSmall.error, nu = q.errorBlocks - 1.0;
+            const double t = (q.temperatureLarge.value - q.temperatureSmall.value) / std::hypot(el, es);
+            const double dof = std::pow(el * el + es * es, 2) / ((std::pow(el, 4) + std::pow(es, 4)) / nu);
+            const double z = gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(t, dof));
+            fewest = std::min(fewest, q.errorBlocks - 1);
+            most = std::max(most, q.errorBlocks - 1);
+            chi2 += z * z;
+            ratios.push_back(q.temperatureLarge.value / q.temperatureSmall.value);
+            above += t > 0.0;
+            ++k;
+            if (!named) points += (points.empty() ? "" : "; ") + pointName(p) + " (f =";
+            points += std::string(" ") + q.force;
+            named = true;
+        }
+        if (named) points += ")";
     }
     Claim c{"\"the zeroth law\": T_eff of the large particles equals that of the small", "T_eff,l/T_eff,s = 0.96 (0.1028/0.1068 N·d_1)",
-            "", points.empty() ? "no point with both species resolved" : points, "", "", NAN, ""};
+            "", points.empty() ? "no probe run with both species resolved" : points, "", "", NAN, ""};
     if (k == 0) {
         c.ours = "—";
         c.verdict = "inconclusive";
-        c.statistic = "no grid point has both species' T_eff resolved (relative error below 50%, from probe runs in linear response)";
+        c.statistic = "no probe run in linear response has both species' T_eff resolved (relative error below 50%)";
     } else {
-        // The median beside the inverse-variance mean: errors from a few blocks make the weights noisy,
-        // and a ratio's weight grows as it falls, so the weighted mean leans low.
         std::sort(ratios.begin(), ratios.end());
         const double median = k % 2 ? ratios[k / 2] : 0.5 * (ratios[k / 2 - 1] + ratios[k / 2]);
-        c.ours = "T_eff,l/T_eff,s: median " + number(median) + " over " + std::to_string(k) + " points (inverse-variance mean " +
-                 withError(sumRatio / sumW, 1.0 / std::sqrt(sumW)) + ")";
+        c.ours = "T_eff,l/T_eff,s: median " + number(median) + " over " + std::to_string(k) + " probe runs; T_eff,l above T_eff,s in " +
+                 std::to_string(above) + " of " + std::to_string(k);
         c.pValue = gsl_cdf_chisq_Q(chi2, k);
-        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) + " points (each a t with its point's " +
+        c.statistic = "χ² = " + number(chi2, 3) + " of the differences over " + std::to_string(k) +
+                      " independent probe runs in linear response (each a t with Welch's dof from its run's " +
                       (fewest == most ? std::to_string(fewest) : std::to_string(fewest) + "-" + std::to_string(most)) +
-                      " dof mapped to its normal quantile; probe runs in linear response only), p = " + number(c.pValue, 2);
+                      " per species, mapped to its normal quantile), p = " + number(c.pValue, 2);
         c.verdict = c.pValue >= kAlpha ? "reproduced" : "refuted";
     }
     out.push_back(c);
@@ -507,6 +519,36 @@ std::string shearState(const StudyData& s, const std::string& friction, const st
     return t < -tOneSided() ? "jammed" : (t > tOneSided() ? "fluid" : "");
 }
 
+/// Whether a power law still bends over three rates: the chord exponents of T_K between the first
+/// two and the last two, and the t of their difference (the middle point's error enters both).
+struct Bend {
+    double lower = NAN, upper = NAN, error = NAN, t = NAN;
+};
+
+Bend bendOf(const std::vector<const GridPoint*>& points, Measured GridPoint::*quantity)
+{
+    Bend b;
+    if (points.size() < 3) return b; // the three slowest
+    double x[3], y[3], e[3];
+    for (int i = 0; i < 3; ++i) {
+        const Measured& m = points[static_cast<std::size_t>(i)]->*quantity;
+        if (!resolved(m)) return b;
+        x[i] = std::log(points[static_cast<std::size_t>(i)]->shearRate.value);
+        y[i] = std::log(m.value);
+        e[i] = m.error / m.value;
+    }
+    const double l1 = x[1] - x[0], l2 = x[2] - x[1];
+    b.lower = (y[1] - y[0]) / l1;
+    b.upper = (y[2] - y[1]) / l2;
+    b.error = std::sqrt(std::pow(e[0] / l1, 2) + std::pow(e[1] * (1.0 / l1 + 1.0 / l2), 2) + std::pow(e[2] / l2, 2));
+    b.t = (b.upper - b.lower) / b.error;
+    return b;
+}
+
+/// The paper's slowest rate, r = 1e-6 (physics.md §1.4): its jammed low-rate regime spans the
+/// decades below ours.
+constexpr const char* kPaperSlowestRate = "1e-6";
+
 /// The paper's T_K claims are made for its frictional figure, each in its own regime: 1.26 "at high
 /// shear rates", where T_K no longer depends on φ; 0.61-1.01 "where the jammed states are", the low
 /// rates, and so only at states jammed under shear. Each is fitted over the rates of its regime
@@ -564,11 +606,21 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
             } else if (!(std::isfinite(e.error) && e.error < 0.5)) {
                 c.verdict = "inconclusive";
                 c.statistic = "not resolved: T_K with a relative error above 50% at a rate of the regime, or the exponent's error above 0.5";
+            } else if (const Bend bend = bendOf(low, &GridPoint::kineticAll); std::abs(bend.t) > tTwoSided()) {
+                // A power law still bending is not yet its low-rate regime: the paper's spans the two
+                // decades below the grid, and an exponent that falls toward the slow end may reach its range.
+                c.verdict = "inconclusive";
+                c.statistic = "the low-rate regime is not reached: T_K's exponent still changes across the fit, " +
+                              withError(bend.lower, bend.error) + " from r = " + low[0]->rate + " to " + low[1]->rate + " against " +
+                              number(bend.upper) + " from " + low[1]->rate + " to " + low[2]->rate + " (" + tText(bend.t) + ", " +
+                              tLimit() + "); the paper's rates reach r = " + kPaperSlowestRate + ", the grid's " + low[0]->rate +
+                              (state == "jammed" ? "; jammed under shear: " + stateText : "");
             } else {
                 const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
                 c.pValue = std::min(1.0, 2.0 * oneSidedP(std::max(below, above)));
                 c.statistic = "distance below 0.61: " + number(below, 2) + " σ, above 1.01: " + number(above, 2) + " σ (95%: " +
-                              number(tTwoSided(), 3) + " σ, " + dofText() + ")" +
+                              number(tTwoSided(), 3) + " σ, " + dofText() + "); one power law over the fit (" + tText(bend.t) +
+                              " of its bend), at rates from r = " + low[0]->rate + ", the paper's from " + kPaperSlowestRate +
                               (state == "jammed" ? "; jammed under shear: " + stateText
                                                  : "; jammed under shear not established (" + stateText + "), tested as the others");
                 c.verdict = below > tTwoSided() || above > tTwoSided() ? "refuted" : "reproduced";
@@ -652,39 +704,96 @@ std::string relaxationText(const Relaxation& x)
            number(x.time, 3) + " s" + (x.unjammed ? ", unjammed" : "") + (x.converged ? "" : ", not stationary");
 }
 
-/// The paper's second sign of no yield stress: after the shear stops, σ_xy relaxes to zero. A
-/// packing that relaxes to a vanishing pressure (unjammed) or keeps less than kResidualStress of
-/// its sheared σ_xy has none; one that relaxes, stationary, to a finite P and σ_xy is a solid with
-/// a residual stress. The other relaxation runs are set beside it as controls. One packing: the
-/// outcome is a property of it, with no sampling error to test, so the row enters no count of
-/// tests (no p-value).
+/// A packing that relaxes to a vanishing pressure (unjammed) or keeps less than kResidualStress
+/// of its sheared σ_xy has no yield stress.
+bool relaxedToZero(const Relaxation& x)
+{
+    return x.unjammed || std::abs(x.relaxedStress.value) < kResidualStress * std::abs(x.shearedStress.value);
+}
+
+/// The relaxations of one (friction, φ): how many packings relaxed to zero, kept a residual
+/// stress (stationary, P > 0), or did not become stationary.
+struct RelaxationCount {
+    int toZero = 0, residual = 0, notStationary = 0;
+    double lowest = INFINITY, highest = -INFINITY; ///< relaxed σ_xy over the sheared, of those kept
+    std::string text() const
+    {
+        const int n = toZero + residual + notStationary;
+        std::string out = std::to_string(toZero) + " of " + std::to_string(n) + (n == 1 ? " packing" : " packings") +
+                          " relaxed to σ_xy ≈ 0, " + std::to_string(residual) + " kept a residual stress";
+        if (residual > 0)
+            out += residual == 1 ? " (" + number(lowest, 2) + " of the sheared)"
+                                 : " (" + number(lowest, 2) + "-" + number(highest, 2) + " of the sheared)";
+        if (notStationary > 0) out += ", " + std::to_string(notStationary) + " not stationary";
+        return out;
+    }
+};
+
+RelaxationCount countRelaxations(const StudyData& s, const std::string& friction, const std::string& phi)
+{
+    RelaxationCount c;
+    for (const Relaxation& x : s.relaxations) {
+        if (x.friction != friction || x.phi != phi) continue;
+        if (relaxedToZero(x)) ++c.toZero;
+        else if (!x.converged) ++c.notStationary;
+        else {
+            ++c.residual;
+            const double share = std::abs(x.relaxedStress.value / x.shearedStress.value);
+            c.lowest = std::min(c.lowest, share);
+            c.highest = std::max(c.highest, share);
+        }
+    }
+    return c;
+}
+
+/// The paper's second sign of no yield stress: after the shear stops, σ_xy relaxes to zero.
+/// Whether a packing keeps a residual stress is a property of that packing, so the statistic is
+/// the share of packings that keep one: the claim, read as "a packing at this φ relaxes", is
+/// refuted when more than half keep one at 95% (one-sided binomial, p = P(k or more kept | 1/2))
+/// and reproduced when fewer than half do at 95%. One packing decides neither way: it is reported
+/// and enters no count of tests. The other (friction, φ) relaxed are set beside it as controls.
 Claim relaxationClaim(const StudyData& s, const std::string& friction, const std::string& phi)
 {
     const std::string claim = "frictionless φ = " + phi + ": σ_xy relaxes to 0 after the shear stops (no yield stress)";
     const std::string paper = "σ_xy → 0 after the shear stops";
     const Relaxation* x = nullptr;
-    std::string controls;
+    std::vector<std::pair<std::string, std::string>> others;
     for (const Relaxation& r : s.relaxations) {
-        if (r.friction == friction && r.phi == phi) x = &r;
-        else controls += "; control, " + r.friction + " φ = " + r.phi + " (r = " + r.rate + "): " + relaxationText(r);
+        if (r.friction == friction && r.phi == phi) {
+            if (!x) x = &r;
+        } else if (std::find(others.begin(), others.end(), std::make_pair(r.friction, r.phi)) == others.end()) {
+            others.emplace_back(r.friction, r.phi);
+        }
     }
     if (!x) return missing(claim, paper, "no relaxation run at " + friction + " φ = " + phi + " (section relax of the study)");
-    Claim c{claim, paper, relaxationText(*x),
+    std::string controls;
+    for (const auto& [f, p] : others) controls += "; control, " + f + " φ = " + p + ": " + countRelaxations(s, f, p).text();
+    const RelaxationCount count = countRelaxations(s, friction, phi);
+    const int n = count.toZero + count.residual; // the packings that reached a stationary state
+    Claim c{claim, paper, count.text(),
             "relax, " + friction + " φ = " + phi + ": sheared at r = " + x->rate +
-                " past the start-up, then the shear stopped and the packing relaxed at fixed volume with the preparation's drag",
+                " past the start-up, then the shear stopped and each packing relaxed at fixed volume with the preparation's drag",
             "", "", NAN, ""};
-    const bool vanished = x->unjammed || std::abs(x->relaxedStress.value) < kResidualStress * std::abs(x->shearedStress.value);
-    if (vanished) {
-        c.verdict = "reproduced";
-        c.statistic = x->unjammed ? "the pressure vanished (P < 1e-9 E*): unjammed at rest"
-                                  : "|σ_xy| below " + number(kResidualStress) + " of the sheared";
-    } else if (x->converged) {
-        c.verdict = "refuted";
-        c.statistic = "a stationary relaxed state with P > 0 and |σ_xy| above " + number(kResidualStress) +
-                      " of the sheared: a solid with a residual stress (one packing, N as in the grid)";
-    } else {
+    if (n == 0) {
         c.verdict = "inconclusive";
-        c.statistic = "the relaxation did not reach a stationary state within prepare.max-relaxation-time";
+        c.statistic = "no relaxation reached a stationary state within prepare.max-relaxation-time";
+    } else if (n == 1) {
+        // one packing: a property of it, with no sampling error to test
+        c.verdict = count.toZero == 1 ? "reproduced" : "refuted";
+        c.ours = relaxationText(*x);
+        c.statistic = count.toZero == 1 ? (x->unjammed ? "the pressure vanished (P < 1e-9 E*): unjammed at rest"
+                                                       : "|σ_xy| below " + number(kResidualStress) + " of the sheared")
+                                        : "a stationary relaxed state with P > 0 and |σ_xy| above " + number(kResidualStress) +
+                                              " of the sheared: a solid with a residual stress (one packing, N as in the grid; no test)";
+    } else {
+        const double kept = count.residual == 0 ? 1.0 : gsl_cdf_binomial_Q(static_cast<unsigned>(count.residual - 1), 0.5, static_cast<unsigned>(n));
+        const double relaxed = gsl_cdf_binomial_P(static_cast<unsigned>(count.residual), 0.5, static_cast<unsigned>(n));
+        c.pValue = kept;
+        c.verdict = c.pValue < kAlpha ? "refuted" : (relaxed < kAlpha ? "reproduced" : "inconclusive");
+        c.statistic = "one-sided binomial against half of the packings keeping a residual stress (|σ_xy| above " +
+                      number(kResidualStress) + " of the sheared, P > 0, stationary): P(" + std::to_string(count.residual) +
+                      " or more of " + std::to_string(n) + ") = " + number(kept, 2) + ", P(" + std::to_string(count.residual) +
+                      " or fewer) = " + number(relaxed, 2) + " (N as in the grid)";
     }
     c.statistic += controls;
     return c;
@@ -1033,10 +1142,10 @@ void writeClaimsMarkdown(const std::vector<Claim>& claims, const StudyData& stud
         md << "\n## The relaxation after the shear stops\n\n"
            << "Sheared at the rate given past the start-up, then the shear stopped (the affine flow off, the peculiar velocities "
               "kept) and the packing relaxed at fixed volume with the preparation's drag to a stationary state.\n\n"
-           << "| friction | φ | r | sheared σ_xy [Pa] | sheared P [Pa] | relaxed σ_xy [Pa] | relaxed P [Pa] | unjammed | stationary | time [s] |\n"
-              "|---|---|---|---|---|---|---|---|---|---|\n";
+           << "| friction | φ | r | packing (seed) | sheared σ_xy [Pa] | sheared P [Pa] | relaxed σ_xy [Pa] | relaxed P [Pa] | unjammed | stationary | time [s] |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const Relaxation& x : study.relaxations)
-            md << "| " << x.friction << " | " << x.phi << " | " << x.rate << " | " << withError(x.shearedStress) << " | "
+            md << "| " << x.friction << " | " << x.phi << " | " << x.rate << " | " << x.seed << " | " << withError(x.shearedStress) << " | "
                << withError(x.shearedPressure) << " | " << number(x.relaxedStress.value) << " | " << number(x.relaxedPressure.value)
                << " | " << (x.unjammed ? "yes" : "no") << " | " << (x.converged ? "yes" : "no") << " | " << number(x.time, 3) << " |\n";
     }

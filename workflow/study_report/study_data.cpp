@@ -82,6 +82,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
     struct Probe {
         std::string force, seed;
         Measured diffusion, mobility, temperature, mobilityLarge, mobilitySmall, temperatureLarge, temperatureSmall;
+        int errorBlocks = 8;
     };
     struct Runs {
         std::vector<Measured> rate, diffusion, stress, large, small, all, inertial;
@@ -149,6 +150,8 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             r.probes.push_back({e.force, e.seed, f.scalar("/results/all/D_z"), f.scalar("/results/all/chi_z"),
                                 f.scalar("/results/all/T_eff"), f.scalar("/results/large/chi_z"), f.scalar("/results/small/chi_z"),
                                 f.scalar("/results/large/T_eff"), f.scalar("/results/small/T_eff")});
+            if (f.has("/results/all/error_blocks") && f.scalar("/results/all/error_blocks").value >= 2)
+                r.probes.back().errorBlocks = static_cast<int>(f.scalar("/results/all/error_blocks").value);
             addRow(s, "chi_z (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.probes.back().mobility);
             addRow(s, "T_eff (f = " + e.force + " P d_L^2)" + label, e.friction, e.phi, e.rate, "all", r.probes.back().temperature);
         }
@@ -188,7 +191,7 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
         std::vector<Measured> mobility, temperature, mobilityLarge, mobilitySmall, temperatureLarge, temperatureSmall;
         for (const Probe& q : r.probes) {
             const auto unperturbed = r.unperturbedDiffusion.find(q.seed);
-            ProbeRun run{q.force, q.seed, {}, ""};
+            ProbeRun run{q.force, q.seed, {}, "", q.temperatureLarge, q.temperatureSmall, q.errorBlocks};
             run.diffusionRatio = unperturbed == r.unperturbedDiffusion.end() ? Measured{NAN, NAN, "1", ""}
                                                                              : ratioOf(q.diffusion, unperturbed->second);
             run.status = linearResponse(run.diffusionRatio);
@@ -275,10 +278,11 @@ StudyData gatherStudy(const std::vector<ManifestEntry>& manifest, const std::str
             Relaxation x{e.friction, e.phi, e.rate, f.scalar("/results/sigma_xy"), f.scalar("/results/pressure"),
                          f.scalar("/results/relaxed/shear_stress"), f.scalar("/results/relaxed/pressure"),
                          f.scalar("/results/relaxed/unjammed").value != 0.0, f.scalar("/results/relaxed/converged").value != 0.0,
-                         f.scalar("/results/relaxed/time").value};
-            addRow(s, "sigma_xy sheared, before the relaxation", e.friction, e.phi, e.rate, "all", x.shearedStress);
-            addRow(s, "sigma_xy after the shear stops (relaxed)", e.friction, e.phi, e.rate, "all", x.relaxedStress);
-            addRow(s, "P after the shear stops (relaxed)", e.friction, e.phi, e.rate, "all", x.relaxedPressure);
+                         f.scalar("/results/relaxed/time").value, e.seed};
+            const std::string label = " (seed " + e.seed + ")";
+            addRow(s, "sigma_xy sheared, before the relaxation" + label, e.friction, e.phi, e.rate, "all", x.shearedStress);
+            addRow(s, "sigma_xy after the shear stops (relaxed)" + label, e.friction, e.phi, e.rate, "all", x.relaxedStress);
+            addRow(s, "P after the shear stops (relaxed)" + label, e.friction, e.phi, e.rate, "all", x.relaxedPressure);
             s.relaxations.push_back(x);
         } else if (e.kind == "compare") {
             // the compare directory and, in `force`'s place, nothing: the shear run is the emulsion row

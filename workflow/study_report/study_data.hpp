@@ -11,6 +11,7 @@
 #include "manifest.hpp"
 #include "result_file.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct ProbeRun {
     std::string force, seed;  ///< f in P d_L^2 and the seed, as in the path
     Measured diffusionRatio;  ///< D_z(f)/D_z(0) [1]
     std::string status;       ///< "linear", "non-linear" or "not established"
+    Measured temperatureLarge = {NAN, NAN, "J", ""}, temperatureSmall = {NAN, NAN, "J", ""}; ///< this run's T_eff per species [J]
+    int errorBlocks = 8;      ///< time blocks behind this run's errors (error_blocks; 8 when not recorded)
 };
 
 /// One (friction, phi, rate) point of the grid.
@@ -65,6 +68,7 @@ struct Relaxation {
     bool unjammed = false;                     ///< the relaxed pressure vanished (P < 1e-9 E*)
     bool converged = false;                    ///< the relaxation reached a stationary state
     double time = 0.0;                         ///< simulated time it took [s]
+    std::string seed = "1";                    ///< the packing (its preparation's seed)
 };
 
 /// flow_curves' fits of one (friction, phi).
