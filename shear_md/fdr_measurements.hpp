@@ -61,9 +61,12 @@ public:
             sim.setProbeForce(ProbeForce{config.probeForce, charge});
         }
         const Index lags = correlatorLags(config, steps, every, sim.timeStep());
-        // Up to 8 independent time blocks of at least two longest lags carry the errors.
+        // Up to 8 independent time blocks of at least two longest lags carry the errors, to within
+        // 1%: the start-up discarded to a whole sample and the lag rounded to one leave a run
+        // meant for exactly n such blocks a sample or two short of them (the third claims run:
+        // 3555 samples for 4 blocks of 2 x 444, so 3 blocks and t at 2 dof instead of 3).
         const Index totalSamples = steps / every;
-        const Index blockCount = std::min<Index>(8, totalSamples / (2 * lags));
+        const Index blockCount = std::min<Index>(8, (totalSamples + (2 * lags) / 100) / (2 * lags));
         const Index samplesPerBlock = blockCount >= 2 ? totalSamples / blockCount : 0;
         einstein_.emplace(sim.particles(), charge, config.probeForce, lags, std::max<Index>(1, lags / 20),
                          samplesPerBlock);
