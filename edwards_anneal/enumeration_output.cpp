@@ -3,13 +3,11 @@
 #include "enumeration_output.hpp"
 
 #include "core/io/h5_file.hpp"
-#include "core/version.hpp"
+#include "core/io/provenance.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -22,14 +20,6 @@ using core::enumerate::ClassWeight;
 using core::enumerate::StationaryRecord;
 
 constexpr std::int64_t kSchemaVersion = 1;
-
-std::string utcNow()
-{
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    char buffer[32];
-    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buffer;
-}
 
 bool isRegular(const StationaryRecord& r) { return r.extraZeroModes() == 0; }
 
@@ -88,10 +78,7 @@ void writeCatalogue(const Config& c, const core::enumerate::SmallSystem& system,
     const std::string tablePath =
         (c.out.size() > 3 && c.out.substr(c.out.size() - 3) == ".h5" ? c.out.substr(0, c.out.size() - 3) : c.out) + ".txt";
     auto file = core::io::H5File::create(c.out);
-    file.setAttribute("/", "schema_version", kSchemaVersion);
-    file.setAttribute("/", "program", "enumerate_stationary");
-    file.setAttribute("/", "code_version", core::codeVersion());
-    file.setAttribute("/", "created_utc", utcNow());
+    core::io::writeProvenance(file, "enumerate_stationary", static_cast<int>(kSchemaVersion));
     file.setAttribute("/", "seed", static_cast<std::uint64_t>(c.enumeration.seed));
     file.setAttribute("/config", "system.large-count", static_cast<std::int64_t>(c.system.largeCount));
     file.setAttribute("/config", "system.small-count", static_cast<std::int64_t>(c.system.smallCount));

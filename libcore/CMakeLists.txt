@@ -24,6 +24,7 @@ add_library(core STATIC
   src/io/lammps_data.cpp
   src/io/h5_file.cpp
   src/io/h5md_writer.cpp
+  src/io/provenance.cpp
   src/io/extxyz.cpp
   src/io/checkpoint.cpp
   src/io/h5_state_archive.cpp

@@ -3,11 +3,13 @@
 /// χ_z and T_K against γ̇, and the apparent viscosity η = σ_xy/γ̇ with η/T_K^½ ∝ γ̇^(−α).
 ///   flow_curves --out fits.h5 run1.h5 run2.h5 ...   (at least 4 files with distinct rates)
 #include "core/io/h5_file.hpp"
+#include "core/io/provenance.hpp"
 #include "core/observe/herschel_bulkley.hpp"
 #include "core/observe/linear_fit.hpp"
 #include "core/run/help_version.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -90,6 +92,7 @@ int main(int argc, char** argv)
         std::vector<double> rate, sigma, sigmaErr;
         for (const auto& p : points) rate.push_back(p.rate), sigma.push_back(p.sigma), sigmaErr.push_back(p.sigmaErr);
         auto out = core::io::H5File::create(outPath);
+        core::io::writeProvenance(out, "flow_curves", 1);
         const auto hb = core::observe::fitHerschelBulkley(rate, sigma, sigmaErr);
         if (hb.failure.empty())
             std::cout << std::setprecision(4) << "Herschel-Bulkley sigma_xy = sigma_0 + A rate^n over " << hb.points << " rates:\n"
@@ -139,6 +142,7 @@ int main(int argc, char** argv)
         if (withD >= 3 || withChi >= 3) std::cout << "\n";
         std::vector<std::string> names(inputs.begin(), inputs.end());
         out.writeStrings("/fits/inputs", names, "", "the result files fitted");
+        out.setAttribute("/", "complete", static_cast<std::int64_t>(1));
         out.commit();
         std::cout << "output: " << outPath << "\n";
         return 0;

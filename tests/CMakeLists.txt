@@ -141,7 +141,15 @@ endif()
 add_test(NAME clients.ase
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/ase_client.sh $<TARGET_FILE:shear_md> ${GRANTHERM_DEBIAN_PYTHON}
                  ${CMAKE_CURRENT_BINARY_DIR}/clients_ase)
-set_tests_properties(clients.ase PROPERTIES LABELS cli TIMEOUT 120)
+# The python package (python/grantherm) reads a shear_md file as h5dump does and refuses bad
+# files; its documented example redraws the claims study's flow curves from runs.tsv.
+add_test(NAME clients.python_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/python_package.sh $<TARGET_FILE:shear_md> ${GRANTHERM_DEBIAN_PYTHON}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/clients_python_package)
+add_test(NAME clients.python_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/python_example.sh ${GRANTHERM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/clients_python_example)
+set_tests_properties(clients.ase clients.python_package clients.python_example PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME validation.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2
                  /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})
@@ -177,7 +185,7 @@ set_tests_properties(cli.compare_inputs cli.compare_ensemble PROPERTIES LABELS c
 # SLURM profile on a single-node SLURM started by scripts/local-slurm (needs root).
 add_test(NAME workflow.ci_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/ci_study.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_ci)
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_ci ${GRANTHERM_DEBIAN_PYTHON})
 add_test(NAME workflow.paper_dry_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/paper_dry_run.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/workflow_paper_dry_run)

@@ -5,11 +5,13 @@
 # is finite and equals the HDF5 dataset (or summary.json entry) it names; a second run does
 # nothing, a deleted run is redone alone; a run killed with -9 resumes from its checkpoint
 # through workflow/scripts/run-point and ends bit-identical to an uninterrupted one.
-#   ci_study.sh <source-dir> <build-dir> <work-dir>      (run from anywhere; cds to the source)
+# The python package (python/grantherm) reads the study as the C++ tools wrote it.
+#   ci_study.sh <source-dir> <build-dir> <work-dir> [python3]   (run from anywhere; cds to the source)
 set -u
 src=$1
 build=$2
 work=$3
+python=${4:-/usr/bin/python3}
 cd "$src" || exit 1
 . tests/workflow/assertions.sh
 requireSnakemake
@@ -73,6 +75,11 @@ done < <(tail -n +2 "$report/table.tsv")
 # Every row is checked against its file or is a mean over runs (68 + 16 of 84 in the CI study).
 check "$checked table entries equal their HDF5 dataset or summary.json entry, $derived are means over runs${mismatch:+:$mismatch}${unsourced:+; no source:$unsourced}" \
     '[ -z "$mismatch" ] && [ -z "$unsourced" ] && [ "$((checked + derived))" -eq "$rows" ] && [ "$checked" -ge 60 ]'
+
+# The python package reads the same numbers: table.tsv's sources and runs.tsv's lines.
+out=$(PYTHONPATH=$src/python "$python" tests/clients/python_reads_study.py "$report" "$work/results" 2>&1)
+check "the python package reads every source of table.tsv and every line of runs.tsv as they were written ($(echo "$out" | grep -c '^ok') of 2: $(echo "$out" | tr '\n' ' ' | cut -c1-400))" \
+    '[ "$(echo "$out" | grep -c "^ok")" -eq 2 ]'
 
 # The claims table: one row per claim of the paper, each with a verdict, in claims.md and first on
 # the page (before the figures).

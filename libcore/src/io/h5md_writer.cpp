@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 /// H5mdWriter: H5MD 1.1 metadata, particle elements, Lees–Edwards conventions and snapshots.
 #include "core/io/h5md_writer.hpp"
+#include "core/io/provenance.hpp"
 
 #include "core/version.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cstdlib>
-#include <ctime>
 #include <map>
 #include <stdexcept>
 
@@ -30,16 +30,6 @@ constexpr const char* kUnwrapRule =
     "n*offset(t_crossing). Reconstruct x displacements by integrating velocities, or use the "
     "non-affine displacement. box/edges holds the same lattice as a triclinic cell with "
     "xy = offset folded into [-Lx/2,Lx/2); positions are not folded into that cell.";
-
-std::string utcNow()
-{
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    std::array<char, 32> text{};
-    std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text.data();
-}
 
 std::string authorName(const RunMetadata& metadata)
 {
