@@ -124,6 +124,18 @@ set(GRANTHERM_KILL_SHEAR $<TARGET_FILE:shear_md> --particles.count 200 --packing
     --shear.strain 0.01 --measure.discard-strain 0.003 --output.samples 40 --output.snapshot-strain 0.003 --run.checkpoint-interval 0.2)
 set(GRANTHERM_KILL_ANNEAL $<TARGET_FILE:edwards_anneal> --schedule ${CMAKE_CURRENT_SOURCE_DIR}/cli/anneal_tree_long.ini
     --particles.count 64 --packing.phi 0.68 --prepare.compression-time 30 --run.checkpoint-interval 0.2)
+# replica_exchange resumes from its checkpoint; enumerate_stationary has none and reruns afresh
+# (a kill must leave no output, and the rerun the same classes).
+set(GRANTHERM_KILL_EXCHANGE $<TARGET_FILE:replica_exchange> --ladder.temperatures "1 1.05 1.1" --ladder.swap-every 20
+    --measure.sample-every 20 --run.steps 8000 --measure.quench-every 100 --sampler.seed 1 --run.checkpoint-interval 0.2)
+set(GRANTHERM_KILL_ENUMERATE $<TARGET_FILE:enumerate_stationary> --system.large-count 3 --system.small-count 3
+    --enumerate.searches 4000)
+add_test(NAME cli.random_kills_exchange
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills_exchange.sh $<TARGET_FILE:shear_md>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_exchange 3 1 -- ${GRANTHERM_KILL_EXCHANGE})
+add_test(NAME cli.random_kills_enumerate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_enumerate 3 1
+                 /classes,/discovery,/weights -- ${GRANTHERM_KILL_ENUMERATE})
 add_test(NAME cli.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills 3 1
                  /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})
@@ -131,7 +143,7 @@ add_test(NAME cli.random_kills_anneal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_anneal 3 1
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
 set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.relax_after_resume cli.stages cli.cmake_package cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
-                     cli.random_kills_anneal PROPERTIES LABELS cli TIMEOUT 300)
+                     cli.random_kills_anneal cli.random_kills_exchange cli.random_kills_enumerate PROPERTIES LABELS cli TIMEOUT 300)
 # Real clients read what we write: Debian's python3 (not a virtualenv's) with python3-ase and
 # python3-h5py (scripts/install-deps).
 find_program(GRANTHERM_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -144,7 +156,8 @@ add_test(NAME clients.ase
 # The python package (python/grantherm) reads a shear_md file as h5dump does and refuses bad
 # files; its documented example redraws the claims study's flow curves from runs.tsv.
 add_test(NAME clients.python_package
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/python_package.sh $<TARGET_FILE:shear_md> ${GRANTHERM_DEBIAN_PYTHON}
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/python_package.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:replica_exchange>
+                 ${GRANTHERM_DEBIAN_PYTHON}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/clients_python_package)
 add_test(NAME clients.python_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/python_example.sh ${GRANTHERM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}
@@ -156,7 +169,14 @@ add_test(NAME validation.random_kills
 add_test(NAME validation.random_kills_anneal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills_anneal 20 2
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
-set_tests_properties(validation.random_kills validation.random_kills_anneal PROPERTIES LABELS validation TIMEOUT 900)
+add_test(NAME validation.random_kills_exchange
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills_exchange.sh $<TARGET_FILE:shear_md>
+                 ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills_exchange 20 2 -- ${GRANTHERM_KILL_EXCHANGE})
+add_test(NAME validation.random_kills_enumerate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills_enumerate 20 2
+                 /classes,/discovery,/weights -- ${GRANTHERM_KILL_ENUMERATE})
+set_tests_properties(validation.random_kills validation.random_kills_anneal validation.random_kills_exchange
+                     validation.random_kills_enumerate PROPERTIES LABELS validation TIMEOUT 900)
 
 # cli: edwards_anneal — bad schedules and inputs (exit code 2, message, no output); kill -9 + resume.
 add_test(NAME cli.anneal_bad_schedules

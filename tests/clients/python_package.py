@@ -2,11 +2,12 @@
 # SPDX-License-Identifier: MIT
 """The python package (python/grantherm) reads a shear_md file as HDF5's own h5dump does: every
 /results scalar with its error and unit, the observables, the curves and the last frame. h5dump
-prints 17 significant digits, so the values agree to the bit. Then the bad input: a shear file
+prints 17 significant digits, so the values agree to the bit. A replica_exchange file is read as an
+Ensemble: its temperatures, per-rung results and series as h5dump reads them. Then the bad input: a shear file
 asked for as an ensemble, a truncated copy and an unfinished run each raise FormatError naming
 the file and what is wrong, never a half-read object.
 
-    python_package.py RUN.h5 WORK_DIR
+    python_package.py RUN.h5 LADDER.h5 WORK_DIR
 """
 import math
 import os
@@ -42,7 +43,18 @@ def same(a, b):
     return a.shape == b.shape and bool(np.all((a == b) | (np.isnan(a) & np.isnan(b))))
 
 
-def main(path, work):
+def check_ensemble(path):
+    e = grantherm.load_ensemble(path)
+    check("the ladder's temperatures", same(e.temperature, h5dump_values(path, "/ladder/temperature")), str(e.temperature))
+    check("per-rung results with errors", same(e.results["E"].value, h5dump_values(path, "/results/E"))
+          and same(e.results["E"].error, h5dump_values(path, "/results/E_err")) and e.results["E"].unit == "J")
+    check("a ladder series [samples, rungs]", "E" in e.ladder and e.ladder["E"]["value"].shape[1] == 3
+          and same(e.ladder["E"]["value"], h5dump_values(path, "/ladder/E/value")), str(e.ladder["E"]["value"].shape))
+    check("the quenches' series", "inherent/E_inherent" in e.ladder, ", ".join(sorted(e.ladder))[:200])
+
+
+def main(path, ladder, work):
+    check_ensemble(ladder)
     run = grantherm.load_shear(path)
     check("program and version", run.program == "shear_md" and run.version != "", f"{run.program} {run.version}")
     check("configuration holds the run's keys", run.configuration.get("particles.count") == "64", run.configuration.get("particles.count", "?"))
@@ -98,4 +110,4 @@ def main(path, work):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(sys.argv[1], sys.argv[2], sys.argv[3]))
