@@ -8,6 +8,7 @@
 #include "inputs.hpp"
 #include "report.hpp"
 
+#include "core/run/options.hpp"
 #include "core/types.hpp"
 #include "core/version.hpp"
 
@@ -134,6 +135,7 @@ int main(int argc, char** argv)
         if (shearPaths.empty()) throw core::InputError("missing --shear FILE");
         if (annealPaths.empty()) throw core::InputError("missing --anneal FILE");
         if (out.empty()) throw core::InputError("missing --out DIR");
+        core::run::requireOutputDirectory(out, "compare", {"summary.json"});
         if (!(settings.confidence > 0.0 && settings.confidence < 1.0))
             throw core::InputError("--confidence must be in (0, 1)");
         if (settings.replicas < 2) throw core::InputError("--bootstrap must be >= 2");
@@ -142,8 +144,6 @@ int main(int argc, char** argv)
             throw core::InputError("--rate-shear needs --energy inherent (the rates are compared on inherent structures)");
         if (!(context.targetStrain >= 0.0) || !std::isfinite(context.targetStrain)) throw core::InputError("--target-strain must be >= 0");
         if (context.targetSeeds < 0) throw core::InputError("--target-seeds must be >= 0");
-        const fs::path parent = fs::absolute(fs::path(out)).parent_path();
-        if (!fs::is_directory(parent)) throw core::InputError("--out " + out + ": the directory " + parent.string() + " does not exist");
 
         const auto readAll = [&](compare::EnergyKind kind, const std::vector<std::string>& annealFiles) {
             std::vector<compare::ShearInput> shear;
@@ -216,6 +216,7 @@ int main(int argc, char** argv)
         const fs::path tmp = out + ".tmp";
         fs::remove_all(tmp);
         fs::create_directories(tmp);
+        core::run::markReportDirectory(tmp, "compare");
         try {
             if (control) {
                 compare::ReportContext own;

@@ -8,6 +8,7 @@
 #include "core/version.hpp"
 
 #include <boost/program_options.hpp>
+#include <filesystem>
 
 #include <iostream>
 
@@ -45,6 +46,10 @@ int main(int argc, char** argv)
             return 0;
         }
         po::notify(vm);
+        core::run::requireOutput(c.out, false);
+        if (std::filesystem::is_directory(enumerate_stationary::tablePath(c.out)))
+            throw core::InputError("--out = '" + c.out + "': its text table '" + enumerate_stationary::tablePath(c.out) +
+                                   "' is a directory; allowed: a file name");
         const core::contact::Material glass;
         const auto system = core::enumerate::makeSmallSystem(c.system, glass);
         std::cout << "enumerate_stationary: " << system.particles.size() << " spheres in a cube of "

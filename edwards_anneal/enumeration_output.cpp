@@ -54,6 +54,11 @@ std::vector<double> column(const std::vector<StationaryRecord>& r, Get get)
 
 } // namespace
 
+std::string tablePath(const std::string& out)
+{
+    return (out.size() > 3 && out.substr(out.size() - 3) == ".h5" ? out.substr(0, out.size() - 3) : out) + ".txt";
+}
+
 void writeCatalogue(const Config& c, const core::enumerate::SmallSystem& system, const core::enumerate::Enumeration& result)
 {
     const auto& records = result.catalogue.records();
@@ -75,8 +80,7 @@ void writeCatalogue(const Config& c, const core::enumerate::SmallSystem& system,
         weights.push_back(w);
     }
 
-    const std::string tablePath =
-        (c.out.size() > 3 && c.out.substr(c.out.size() - 3) == ".h5" ? c.out.substr(0, c.out.size() - 3) : c.out) + ".txt";
+    const std::string table = tablePath(c.out);
     auto file = core::io::H5File::create(c.out);
     core::io::writeProvenance(file, "enumerate_stationary", static_cast<int>(kSchemaVersion));
     file.setAttribute("/", "seed", static_cast<std::uint64_t>(c.enumeration.seed));
@@ -164,7 +168,7 @@ void writeCatalogue(const Config& c, const core::enumerate::SmallSystem& system,
                       "<E> over all regular stationary points (no extra zero modes), w = e^{-E/T}/(sigma |det' H|)");
 
     // The text table: written beside, renamed only once complete.
-    const std::string tmp = tablePath + ".tmp";
+    const std::string tmp = table + ".tmp";
     {
         std::ofstream t(tmp);
         if (!t) throw core::InputError("cannot write " + tmp);
@@ -201,7 +205,7 @@ void writeCatalogue(const Config& c, const core::enumerate::SmallSystem& system,
         std::remove(tmp.c_str());
         throw;
     }
-    if (std::rename(tmp.c_str(), tablePath.c_str()) != 0) throw core::InputError("cannot rename " + tmp + " to " + tablePath);
+    if (std::rename(tmp.c_str(), table.c_str()) != 0) throw core::InputError("cannot rename " + tmp + " to " + table);
 }
 
 } // namespace enumerate_stationary

@@ -16,6 +16,9 @@ struct Config {
     std::vector<double> temperatures; ///< T [J] of the weighted-⟨E⟩ table; empty: a decade ladder around the E scale
 };
 
+/// The text table beside the catalogue: out with .h5 replaced by .txt (or .txt appended).
+std::string tablePath(const std::string& out);
+
 /// Writes out (atomically: H5File::commit) and out with .h5 replaced by .txt (written to a
 /// temporary and renamed), so that a failed run leaves neither.
 void writeCatalogue(const Config& config, const core::enumerate::SmallSystem& system,

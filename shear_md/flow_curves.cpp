@@ -7,6 +7,7 @@
 #include "core/observe/herschel_bulkley.hpp"
 #include "core/observe/linear_fit.hpp"
 #include "core/run/help_version.hpp"
+#include "core/run/options.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -69,6 +70,7 @@ int main(int argc, char** argv)
     }
     try {
         if (outPath.empty()) throw core::InputError("--out is missing: give the HDF5 file for the fits");
+        core::run::requireOutput(outPath, false);
         if (inputs.size() < 4)
             throw core::InputError("flow_curves needs at least 4 shear_md result files; got " + std::to_string(inputs.size()));
         std::vector<Point> points;

@@ -136,6 +136,11 @@ add_test(NAME cli.random_kills_exchange
 add_test(NAME cli.random_kills_enumerate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_enumerate 3 1
                  /classes,/discovery,/weights -- ${GRANTHERM_KILL_ENUMERATE})
+# Every program refuses an unusable --out before its work (exit 2, nothing written).
+add_test(NAME cli.unusable_out
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unusable_out.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:edwards_anneal>
+                 $<TARGET_FILE:replica_exchange> $<TARGET_FILE:enumerate_stationary> $<TARGET_FILE:flow_curves>
+                 $<TARGET_FILE:compare> $<TARGET_FILE:study_report> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_unusable_out)
 add_test(NAME cli.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills 3 1
                  /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})
@@ -143,7 +148,7 @@ add_test(NAME cli.random_kills_anneal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_random_kills_anneal 3 1
                  /paths,/results,/prepared -- ${GRANTHERM_KILL_ANNEAL})
 set_tests_properties(cli.bad_inputs cli.checkpoint_resume cli.relax_after_resume cli.stages cli.cmake_package cli.help_version cli.prepare_friction cli.dilute_fdr cli.flow_curves cli.threads cli.random_kills
-                     cli.random_kills_anneal cli.random_kills_exchange cli.random_kills_enumerate PROPERTIES LABELS cli TIMEOUT 300)
+                     cli.random_kills_anneal cli.random_kills_exchange cli.random_kills_enumerate cli.unusable_out PROPERTIES LABELS cli TIMEOUT 300)
 # Real clients read what we write: Debian's python3 (not a virtualenv's) with python3-ase and
 # python3-h5py (scripts/install-deps).
 find_program(GRANTHERM_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

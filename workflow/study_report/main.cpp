@@ -9,6 +9,7 @@
 #include "study_data.hpp"
 #include "study_page.hpp"
 
+#include "core/run/options.hpp"
 #include "core/types.hpp"
 #include "core/version.hpp"
 
@@ -46,8 +47,7 @@ int main(int argc, char** argv)
         if (studyName.empty() || manifestPath.empty() || (parametricPath.empty() == summaryPath.empty()) || outDir.empty())
             throw core::InputError(std::string("--study, --manifest, --out and one of --parametric, --summary are needed; ") + usage);
         while (outDir.size() > 1 && outDir.back() == '/') outDir.pop_back();
-        const std::filesystem::path parent = std::filesystem::absolute(outDir).parent_path();
-        if (!std::filesystem::is_directory(parent)) throw core::InputError("the parent of --out, '" + parent.string() + "', does not exist");
+        core::run::requireOutputDirectory(outDir, "study_report", {"claims.md", "index.html"});
 
         const auto manifest = study::readManifest(manifestPath);
         if (!summaryPath.empty()) {
@@ -55,6 +55,7 @@ int main(int argc, char** argv)
             const study::StudyData data = study::gatherStudy(manifest, "", &summary);
             const auto claims = study::evaluateClaims(data);
             std::filesystem::create_directories(outDir);
+            core::run::markReportDirectory(outDir, "study_report");
             study::writeClaimsMarkdown(claims, data, studyName, outDir + "/claims.md");
             std::cout << "study_report: " << claims.size() << " claims from the summary " << summaryPath << "\n"
                       << "report: " << outDir << "/claims.md\n";
@@ -65,6 +66,7 @@ int main(int argc, char** argv)
         const std::string tmp = outDir + ".tmp";
         std::filesystem::remove_all(tmp);
         std::filesystem::create_directories(tmp);
+        core::run::markReportDirectory(tmp, "study_report");
         const auto figures = study::drawFigures(data, tmp);
         const auto claims = study::evaluateClaims(data);
         study::writeClaimsMarkdown(claims, data, studyName, tmp + "/claims.md");

@@ -186,6 +186,45 @@ inline void requireOutput(const std::string& out, bool resume)
         throw InputError("--resume: no checkpoint '" + out + ".checkpoint.h5' to continue from");
 }
 
+/// The file that marks a directory as a report of ours (compare, study_report): only such a
+/// directory, or an empty one, is replaced by a new report.
+inline constexpr const char* kReportMarker = ".grantherm-report";
+
+/// --out names a report directory (written to DIR.tmp first, then renamed over DIR): its parent
+/// exists and is writable with free space, and DIR and DIR.tmp are each absent, empty, or a report
+/// of ours (the marker, or one of `ownFiles` of an older report), so that no other directory is
+/// ever removed. Checked before any input is read. @throws InputError naming the option
+inline void requireOutputDirectory(const std::string& out, const std::string& program, const std::vector<std::string>& ownFiles)
+{
+    namespace fs = std::filesystem;
+    if (out.empty()) throw InputError("--out is missing: give the report directory");
+    std::string trimmed = out;
+    while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+    const fs::path dir = fs::absolute(trimmed).parent_path();
+    if (!fs::is_directory(dir)) throw InputError("--out = '" + out + "': the directory '" + dir.string() + "' does not exist");
+    if (::access(dir.c_str(), W_OK) != 0) throw InputError("--out = '" + out + "': the directory '" + dir.string() + "' is not writable");
+    struct statvfs space {};
+    if (::statvfs(dir.c_str(), &space) == 0 && space.f_bavail == 0)
+        throw InputError("--out = '" + out + "': the file system of '" + dir.string() + "' has no free space");
+    for (const std::string& path : {trimmed, trimmed + ".tmp"}) {
+        if (!fs::exists(path)) continue;
+        if (!fs::is_directory(path))
+            throw InputError("--out = '" + out + "': '" + path + "' is a file; allowed: a directory name (the report, written to " +
+                             trimmed + ".tmp first)");
+        bool ours = fs::is_empty(path) || fs::exists(fs::path(path) / kReportMarker);
+        for (const std::string& own : ownFiles) ours = ours || fs::exists(fs::path(path) / own);
+        if (!ours)
+            throw InputError("--out = '" + out + "': '" + path + "' exists and is not a " + program +
+                             " report, and would be replaced; choose another --out, or remove it");
+    }
+}
+
+/// Marks `dir` as a report of `program` (see requireOutputDirectory).
+inline void markReportDirectory(const std::filesystem::path& dir, const std::string& program)
+{
+    std::ofstream(dir / kReportMarker) << program << "\n";
+}
+
 /// The command line of a simulation program: --help, --version, --scene, --out and --resume
 /// (`extra` adds its own, e.g. --schedule), then every key of `describe(config)`, parsed from the
 /// command line and the scene file. Fills config.helpText when --help is asked, and validates the
