@@ -39,6 +39,14 @@ scan:
   strain: 0.5
   samples: 1000
 
+# chi_z at the grid points comes from the permanent probe, at frictional points too (issue 25 asked
+# for the switch-on protocol there, when the frictional probes were scaled by the prepared pressure
+# and lost in the noise). Scaled by the sheared pressure they are linear at 39 of 40 runs, and the
+# f = 0.03 runs give chi_z to 6-42% (median 26%, the fourth claims run); the 10 switch-on
+# realisations of the ISF run at frictional 0.6623 (10 strains of replica MD, about the cost of one
+# probe run) gave 0.20 +- 0.17 s/kg, 83%, against 0.48 +- 0.08 (16%) from its f = 0.03 probe run:
+# equal precision by switch-on would cost ~27x more. Switch-on stays the cross-check at the ISF
+# points (claims.md, "The mobility by two protocols").
 isf:
   points: [{friction: frictionless, phi: "0.7251", rate: "1e-3"}, {friction: frictional, phi: "0.6623", rate: "1e-3"}]
   switch_on_force: "0.03"
