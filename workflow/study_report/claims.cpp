@@ -270,7 +270,7 @@ void rateIndependence(const StudyData& s, std::vector<Claim>& out)
 
 /// The zeroth law: large and small particles have the same T_eff. Tested run by run: each probe
 /// run in linear response has its own charges and is independent of the others, and its
-/// difference T_eff,l − T_eff,s over its error is a Student t with that run's blocks less one. The
+/// difference T_eff,l − T_eff,s over its error is a Student t with Welch's degrees of freedom. The
 /// grid point's inverse-variance mean over its two runs is not such a t: with errors from 3-4
 /// blocks the weights are noisy, the mean follows whichever run drew the smaller error, and its
 /// error is too small (the third claims run: χ² = 46 over 25 points, against 22 over 22 runs).
@@ -611,9 +611,10 @@ void kineticExponents(const StudyData& s, std::vector<Claim>& out)
                 // decades below the grid, and an exponent that falls toward the slow end may reach its range.
                 c.verdict = "inconclusive";
                 c.statistic = "the low-rate regime is not reached: T_K's exponent still changes across the fit, " +
-                              withError(bend.lower, bend.error) + " from r = " + low[0]->rate + " to " + low[1]->rate + " against " +
-                              number(bend.upper) + " from " + low[1]->rate + " to " + low[2]->rate + " (" + tText(bend.t) + ", " +
-                              tLimit() + "); the paper's rates reach r = " + kPaperSlowestRate + ", the grid's " + low[0]->rate +
+                              number(bend.lower) + " from r = " + low[0]->rate + " to " + low[1]->rate + " against " +
+                              number(bend.upper) + " from " + low[1]->rate + " to " + low[2]->rate + ", a change of " +
+                              withError(bend.upper - bend.lower, bend.error) + " (" + tText(bend.t) + ", " + tLimit() +
+                              "); the paper's rates reach r = " + kPaperSlowestRate + ", the grid's " + low[0]->rate +
                               (state == "jammed" ? "; jammed under shear: " + stateText : "");
             } else {
                 const double below = (0.61 - e.value) / e.error, above = (e.value - 1.01) / e.error;
