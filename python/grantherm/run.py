@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-"""One result file of shear_md, edwards_anneal or flow_curves: its provenance, configuration, /results,
-observables, curves and (on demand) trajectory, as numpy arrays and plain dicts."""
+"""One result file of shear_md, edwards_anneal or flow_curves: its provenance, configuration,
+/results, observables, curves and (on demand) trajectory, as numpy arrays and plain dicts."""
 
 import math
 
@@ -12,9 +12,10 @@ from .quantity import Quantity
 
 
 class Run:
-    """A complete result file of shear_md, edwards_anneal or flow_curves. ``results`` maps a /results name ("pressure", "all/T_eff",
-    "paths/0/E_final") to a Quantity; ``observables`` maps a name ("shear_stress") to a Series;
-    ``curves`` maps a species ("all", "large", "small") to {name: array} with ``curve_units``.
+    """A complete result file of shear_md, edwards_anneal or flow_curves. ``results`` maps a
+    /results name ("pressure", "all/T_eff", "paths/<path>/E_final") to a Quantity;
+    ``observables`` maps a name ("shear_stress") to a Series; ``curves`` maps a species ("all",
+    "large", "small") to {name: array} with ``curve_units``.
 
     >>> run = Run("run.h5")                                    # doctest: +SKIP
     >>> run.results["all/T_eff"]                               # doctest: +SKIP
