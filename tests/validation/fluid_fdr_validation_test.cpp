@@ -5,7 +5,8 @@
 /// are the ones docs/validation.md quotes. Last measured (2 shared cores, 41 min): at rest T_eff/T =
 /// 1.005 ± 0.024 (mobility) and 0.984 ± 0.025 (ISF), 2Tχ_k = 1 − F_s within 0.73 allowed
 /// deviations, MSD f/(2T AD) = 1.0082 ± 0.0010 at 1e-8 s (which set the 1% time-step allowance);
-/// sheared T_eff/T = 1.013 ± 0.028, within 0.92 allowed deviations.
+/// sheared T_eff/T = 1.013 ± 0.028, within 0.92 allowed deviations; at 1000 sheared realisations
+/// (2026-12-25, 549 s) 1.027 ± 0.023, within 0.67.
 #include "interacting_fluid.hpp"
 
 #include <gtest/gtest.h>
@@ -16,9 +17,12 @@ namespace {
 
 constexpr double kSigmas = 3.0;   ///< two-sided Gaussian bound
 constexpr double kMaxError = 0.03;
-// σ ∝ 1/√R from the CI sizes: 6.6% (mobility) and 8.3% (ISF) at 120 realisations.
-constexpr Index kRealisationsAtRest = 960;
-constexpr Index kRealisationsSheared = 640;
+// Sized so that the expected error is at most 0.8 of kMaxError (issue 27): a run whose error sits
+// at its target fails the target by chance about half the time. σ ∝ 1/√R from the last measured
+// errors: at rest 0.025 (ISF, the larger) at 960 realisations → 0.024 needs 1040; sheared 0.028 and
+// 0.0301 at 640 (two runs) → 0.024 needs 1000.
+constexpr Index kRealisationsAtRest = 1040;
+constexpr Index kRealisationsSheared = 1000;
 
 } // namespace
 
