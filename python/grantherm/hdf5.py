@@ -17,7 +17,7 @@ def open_checked(path, program=None):
     ``program`` is given) written by that program."""
     try:
         f = h5py.File(path, "r")
-    except (OSError, FileNotFoundError) as e:
+    except OSError as e:  # missing, truncated or not HDF5
         raise FormatError(path, f"cannot be opened as HDF5 ({e})") from None
     attrs = f.attrs
     if "program" not in attrs:
