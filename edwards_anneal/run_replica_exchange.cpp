@@ -66,8 +66,8 @@ struct QuenchObservables {
         "E at the minimum a FIRE quench of E reaches from a copy of the configuration at each rung",
         "1 if the quench reached max|F| < measure.quench-tolerance <F_n>, else 0",
         "FIRE steps of the quench",
-        "what the backbone Hessian says: 0 minimum, 1 saddle (a negative mode), 2 floppy (an extra zero mode or a pressed rattler), "
-        "3 empty (no backbone); only 0 enters the flat measure",
+        ("what the backbone Hessian says: 0 minimum, 1 saddle (a negative mode), 2 floppy (an extra zero mode or a pressed rattler), "
+         "3 empty (no backbone); only 0 enters the flat measure"),
         "L = sum of ln(lambda / (1 N/m)) over the backbone's positive Hessian modes (rattlers and the 3 translations removed)",
         "d = 3 x backbone spheres - 3: the backbone's vibrational modes",
         "spheres with fewer than 4 contacts in the backbone (iterated), free in a cage",

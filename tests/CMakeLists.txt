@@ -44,6 +44,7 @@ add_executable(unit_tests
   unit/mbar_test.cpp
   unit/flat_measure_test.cpp
   unit/basin_harmonics_test.cpp
+  unit/z_calibration_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
 # gmock: the matchers (HasSubstr, IsEmpty) are not all header-only; a Debug build references them.

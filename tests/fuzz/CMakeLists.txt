@@ -32,7 +32,7 @@ function(grantherm_add_fuzzer name)
   add_test(NAME fuzz.${name}
            COMMAND ${target} -max_total_time=${GRANTHERM_FUZZ_TIME} -rss_limit_mb=2048 -timeout=10 ${options}
                    -artifact_prefix=${_artifacts}/${name}- -print_final_stats=1 ${corpus} ${arg_SEEDS})
-  set_tests_properties(fuzz.${name} PROPERTIES LABELS validation TIMEOUT 900)
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
 endfunction()
 
 set(_data ${PROJECT_SOURCE_DIR}/data)

@@ -2,12 +2,11 @@
 /// The tighter twin of tests/physics/small_box_flat_test.cpp: 20 independent repeats of the flat-
 /// measure estimate on the 8-sphere box (independent sampler runs and integrations), whose
 /// z-scores against the exact flat average must be distributed as the errors claim (spread ≈ 1,
-/// mean ≈ 0), with twice the integration samples of the CI test.
+/// a bias under 1.5 error bars), with twice the integration samples of the CI test.
 #include "small_box_flat.hpp"
+#include "z_calibration.hpp"
 
 #include <gtest/gtest.h>
-
-#include <numeric>
 
 TEST(SmallBoxFlatMeasureValidation, TwentyRepeatsHaveZScoresOfUnitSpread)
 {
@@ -22,19 +21,20 @@ TEST(SmallBoxFlatMeasureValidation, TwentyRepeatsHaveZScoresOfUnitSpread)
             zs[c].push_back((s.full.curveEnergy[c].value - s.exact[c]) / s.full.curveEnergy[c].error);
         zs[3].push_back((s.full.compactivity.value - s.targetCompactivity) / s.full.compactivity.error);
     }
-    // The spread of 20 z's of a correct estimator: sd ∈ [0.6, 1.5] holds with probability > 99%
-    // (the sample SD of 20 normal values has a relative error of 1/√38 = 16%; t tails of 8 blocks
-    // widen it a little); the mean within 3 × 1.5/√20 of 0.
+    // The spread of 20 z's of a correct estimator lies in [0.6, 1.5] with probability 99.35% (the
+    // sample SD of 20 normal values has a relative error of 1/√38 = 16%). The mean is the
+    // estimator's bias in error bars; it has a known bias of 0.5–0.8 (docs/ergodicity-test.md §2),
+    // so the bound is on that bias: under 1.5 error bars. The old bound, 3 × 1.5/√20 = 1.0 for an
+    // unbiased estimator, would fail a rerun with other seeds by chance with probability ~20% at the
+    // X route's measured −0.81 (issue 27). This criterion's false-failure rate at the measured
+    // biases and spreads, 0.7–1.3% per column, and its power are tested in z_calibration_test.cpp.
+    const test::ZSpreadCriterion criterion;
     const char* names[] = {"X = 1.5e-5", "X = 1.75e-5", "X = 2e-5", "X route"};
     for (std::size_t c = 0; c < zs.size(); ++c) {
-        const auto& v = zs[c];
-        const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-        double q = 0.0;
-        for (const double x : v) q += (x - mean) * (x - mean);
-        const double sd = std::sqrt(q / static_cast<double>(v.size() - 1));
-        std::cout << names[c] << ": z mean " << mean << ", sd " << sd << " over " << v.size() << " repeats\n";
-        EXPECT_GT(sd, 0.6) << names[c];
-        EXPECT_LT(sd, 1.5) << names[c];
-        EXPECT_LT(std::abs(mean), 3.0 * 1.5 / std::sqrt(static_cast<double>(v.size()))) << names[c];
+        const test::ZSpread s = test::zSpread(zs[c]);
+        std::cout << names[c] << ": z mean " << s.mean << ", sd " << s.spread << " over " << zs[c].size() << " repeats\n";
+        EXPECT_TRUE(test::passes(s, criterion)) << names[c] << ": z mean " << s.mean << " (bound " << criterion.maxBias
+                                                << "), sd " << s.spread << " (allowed " << criterion.minSpread << " to "
+                                                << criterion.maxSpread << ")";
     }
 }

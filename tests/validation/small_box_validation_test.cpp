@@ -17,7 +17,10 @@ constexpr double kSigmas = 3.0; ///< two-sided Gaussian bound
 constexpr int kPaths = 12;
 constexpr core::Index kAnnealSteps = 300000;
 /// Share of unresolved end states (classifyEndState): measured up to 17% (T* = 1e-4 J, 2 of 12).
-constexpr double kMaxUnresolved = 0.34;
+/// The bound fails a classifier or an annealing that leaves most ends unresolved. At 0.34 (5 of
+/// 12) a true share of 17% failed by chance with probability 3.9% (binomial); at 0.5 (7 of 12)
+/// 0.15%, and 1.4% at a true 25%.
+constexpr double kMaxUnresolved = 0.5;
 
 } // namespace
 
