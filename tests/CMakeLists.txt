@@ -167,7 +167,21 @@ add_test(NAME clients.python_package
 add_test(NAME clients.python_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/python_example.sh ${GRANTHERM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/clients_python_example)
-set_tests_properties(clients.ase clients.python_package clients.python_example PROPERTIES LABELS cli TIMEOUT 120)
+# LAMMPS reads what output.lammps writes: Debian's lmp (package lammps, scripts/install-deps) shears a
+# sheared frictional packing from shear_md's data file, as shear_md does from the same file; P and
+# sigma_xy must agree at step 0 (the positions alone, through our reader) and after 300 steps. A
+# missing lmp fails the test, as does a file that lmp rejects or warns about.
+add_executable(lammps_state clients/lammps_state.cpp)
+target_link_libraries(lammps_state PRIVATE grantherm::core)
+grantherm_set_warnings(lammps_state)
+find_program(GRANTHERM_LMP NAMES lmp)
+if(NOT GRANTHERM_LMP)
+  set(GRANTHERM_LMP lmp)
+endif()
+add_test(NAME clients.lammps_round_trip
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/lammps_round_trip.sh $<TARGET_FILE:shear_md> $<TARGET_FILE:lammps_state>
+                 ${GRANTHERM_LMP} ${GRANTHERM_DEBIAN_PYTHON} ${CMAKE_CURRENT_BINARY_DIR}/clients_lammps_round_trip)
+set_tests_properties(clients.ase clients.python_package clients.python_example clients.lammps_round_trip PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME validation.random_kills
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kills.sh ${CMAKE_CURRENT_BINARY_DIR}/validation_random_kills 20 2
                  /observables,/particles,/results -- ${GRANTHERM_KILL_SHEAR})
