@@ -17,11 +17,12 @@ import numpy as np
 
 # Step 0, the stress of the positions alone. Both codes evaluate the same Hertz sum on positions
 # that went through 17 significant digits and LAMMPS's remap into its triclinic cell; that and the
-# summation order leave differences of ~1e-14 of P (measured: see docs/tests.md).
-STEP0_STRESS_TOL = 1e-10
-# Step 0, the kinetic energies of the file's velocities and spins against the writer's snapshot:
-# 17-digit values, unit conversion and the streaming profile subtracted by each code.
-STEP0_KINETIC_TOL = 1e-9
+# summation order leave roundoff (measured: 7e-16 of P for P and for sigma_xy).
+STEP0_STRESS_TOL = 1e-12
+# Step 0, the kinetic energies of the file's velocities and spins against the writer's snapshot
+# and our reader: 17-digit values, the unit conversion and the streaming profile subtracted by each
+# code (measured: 1e-15).
+STEP0_KINETIC_TOL = 1e-12
 # The end: bench/run's tolerance for frictional states (5% of P, sigma_xy also on the scale of P):
 # both runs start with zero tangential history, but the Mindlin algorithms differ in details
 # (lever arm, the length of the turned spring) and LAMMPS's forces lag the tilt by one step.

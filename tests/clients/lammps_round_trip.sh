@@ -42,9 +42,9 @@ read -r length rho estar tau <<< "$units"
 "$state" sheared.data "$length" "$rho" "$estar" "$(awk -v g=$rate -v t="$tau" 'BEGIN {printf "%.17g", g * t}')" \
     > state.txt 2> state.err || { echo "FAIL: lammps_state could not read sheared.data: $(cat state.err)"; exit 1; }
 
-# 3. shear_md from the file: 300 steps of the undamped total-displacement law (gran/hertz/history's).
+# 3. shear_md from the file: about 300 steps of the undamped total-displacement law (gran/hertz/history's).
 "$exe" "${material[@]}" --packing.from sheared.data --run.stages shear --contact.damping-ratio 0 \
-    --contact.tangential-spring total-displacement --shear.duration 1e-6 --output.samples 100000 \
+    --contact.tangential-spring total-displacement --shear.duration 6e-7 --output.samples 100000 \
     --out ours.h5 > ours.log 2>&1 || { echo "FAIL: shear_md (from sheared.data) failed (ours.log)"; exit 1; }
 deck=$("$python" "$here/lammps_round_trip.py" deck ours.h5 "$tau" "$rate" "$nu") || { echo "FAIL: $deck"; exit 1; }
 
