@@ -11,7 +11,7 @@
 # Both runs start as shear_md starts from a data file: peculiar velocities and spins at rest, no
 # tangential history (a data file cannot hold it), no damping (see in.lammps_round_trip).
 #   lammps_round_trip.sh <shear_md> <lammps_state> <lmp> <python3 with h5py> <work-dir>
-# Fails if lmp is missing, exits non-zero, or prints ERROR or WARNING, or if any comparison fails.
+# Fails if lmp is missing, exits non-zero, or prints ERROR or (in its log) WARNING, or if any comparison fails.
 set -u
 exe=$1
 state=$2
@@ -54,7 +54,8 @@ OMP_NUM_THREADS=1 "$lmp" -in "$here/in.lammps_round_trip" -log lammps.log -scree
     -var data sheared.data -var mu $mu $deck > lammps.out 2>&1
 rc=$?
 [ $rc -eq 0 ] || { echo "FAIL: lmp exited with $rc on our data file:"; tail -n 20 lammps.log lammps.out; exit 1; }
-if grep -E "ERROR|WARNING" lammps.log lammps.out; then echo "FAIL: lmp printed the lines above on our data file"; exit 1; fi
+# (LAMMPS's own WARNING lines are in its log; stderr may carry an MPI library's, which are not ours.)
+if grep -E "ERROR|WARNING" lammps.log || grep "^ERROR" lammps.out; then echo "FAIL: lmp printed the lines above on our data file"; exit 1; fi
 "$lmp" -h | sed -n 2p | sed 's/^ *//'
 
 # 5. The comparison.
