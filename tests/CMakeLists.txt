@@ -229,6 +229,19 @@ set_tests_properties(workflow.ci_study workflow.paper_dry_run workflow.slurm_stu
 set_tests_properties(workflow.slurm_study PROPERTIES COST 170)
 set_tests_properties(workflow.ergodicity_study PROPERTIES COST 110)
 set_tests_properties(workflow.ci_study PROPERTIES COST 90)
+# The reports in a real browser: Debian's headless Chromium (chromium, chromium-driver and
+# python3-selenium, scripts/install-deps) opens the CI study's page and the paper-method/ report
+# of the ergodicity study, as the two tests above leave them (fixtures: they run first), at
+# 1280x800 and saves each first screen as a PNG in clients_report_in_browser/.
+add_test(NAME clients.report_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/report_in_browser.sh ${GRANTHERM_DEBIAN_PYTHON}
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_ci/results/report
+                 ${CMAKE_CURRENT_BINARY_DIR}/workflow_ergodicity/results/report/paper-method
+                 ${CMAKE_CURRENT_BINARY_DIR}/clients_report_in_browser)
+set_tests_properties(workflow.ci_study PROPERTIES FIXTURES_SETUP ci_study_report)
+set_tests_properties(workflow.ergodicity_study PROPERTIES FIXTURES_SETUP ergodicity_report)
+set_tests_properties(clients.report_in_browser PROPERTIES LABELS cli TIMEOUT 120
+                     FIXTURES_REQUIRED "ci_study_report;ergodicity_report")
 
 # docs: every command in a fenced block of README.md and docs/ runs (or is listed as checked by
 # hand in docs/commands-checked-by-hand.txt), and every relative link resolves.
