@@ -438,7 +438,8 @@ std::string reportText(const Comparison& c, const ReportContext& ctx, bool html)
         } else {
             v << " Convergence in annealing length not checked (neither --anneal-shorter nor --anneal-heating).";
         }
-        r << paragraph(v.str());
+        // class "verdict": the element a reader (and clients.report_in_browser) looks for first
+        r << (html ? "<p class=\"verdict\" id=\"verdict\">" + v.str() + "</p>\n" : v.str() + "\n\n");
     }
     // The answer first: the verdict, then the two figures it rests on, then the numbers.
     const std::string over = fromEnsemble(c) ? " of the ensemble over its blocks" : " over the seeds";
