@@ -8,10 +8,9 @@ report's index.html at a 1280x800 viewport and fails on
 - a first figure below a table: the first <img> must show at least FIGURE_SHOWN px in the first
   screen, or come before the first <table> of the page.
 
-Before the real reports it runs the same checks on damaged copies of the first one (an image path
-broken, a big table before the first figure, a tall block before the verdict, a script that logs
-an error) and requires each to fail for its own reason: a checker that passes those checks
-nothing. It saves a screenshot of the first screen of every real report as NAME.png.
+Before the real reports it runs the same checks on damaged copies of each (an image path broken,
+a big table before the first figure, a tall block before the verdict, a script that logs an
+error) and requires each to fail for its own reason: a checker that passes those checks nothing. It saves a screenshot of the first screen of every real report as NAME.png.
 
     report_in_browser.py <work-dir> NAME=<report-dir> [NAME=<report-dir> ...]
 """
@@ -123,7 +122,7 @@ def damaged_copies(report, work):
                           html[:body] + '<script>console.error("a deliberate error of the self-check")</script>' + html[body:]),
     }
     for name, (reason, text) in damages.items():
-        copy = work / f"damaged_{name}"
+        copy = work / name
         shutil.rmtree(copy, ignore_errors=True)
         copy.mkdir(parents=True)
         for entry in report.iterdir():
@@ -145,13 +144,14 @@ def main():
     profile = tempfile.mkdtemp(prefix="chromium-profile-", dir=work)
     driver = start_browser(profile)
     try:
-        # The self-check: each damage must fail, and for its own reason.
-        for name, reason, copy in damaged_copies(reports[0][1], work):
-            problems, _ = check_page(driver, copy / "index.html")
-            caught = any(p.startswith(reason) for p in problems)
-            print(f"{'ok  ' if caught else 'FAIL'} self-check {name}: the checker "
-                  f"{'finds' if caught else 'misses'} '{reason}' ({'; '.join(problems) or 'no problem found'})")
-            failed += not caught
+        # The self-check: each damage of each report must fail, and for its own reason.
+        for report_name, report in reports:
+            for name, reason, copy in damaged_copies(report, work / f"damaged_{report_name}"):
+                problems, _ = check_page(driver, copy / "index.html")
+                caught = any(p.startswith(reason) for p in problems)
+                print(f"{'ok  ' if caught else 'FAIL'} self-check {report_name} {name}: the checker "
+                      f"{'finds' if caught else 'misses'} '{reason}' ({'; '.join(problems) or 'no problem found'})")
+                failed += not caught
         for name, report in reports:
             shot = work / f"{name}.png"
             problems, m = check_page(driver, report / "index.html", shot)
