@@ -47,6 +47,12 @@ add_executable(unit_tests
   unit/z_calibration_test.cpp
 )
 target_include_directories(unit_tests PRIVATE support)
+# clang (the ci-sanitize build): GoogleTest, GoogleMock and Eigen parsed once for the 40-odd unit
+# test files, not once per file (162 -> 112 core-s). Not with GCC 12, where the same header order
+# brings out a false -Warray-bounds in std::string's concatenation (basin_harmonics_test.cpp).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_precompile_headers(unit_tests PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry>)
+endif()
 # gmock: the matchers (HasSubstr, IsEmpty) are not all header-only; a Debug build references them.
 target_link_libraries(unit_tests PRIVATE grantherm::core shear_md_config compare_lib study_claims GTest::gmock GTest::gtest_main GSL::gsl HDF5::HDF5)
 target_compile_definitions(unit_tests PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

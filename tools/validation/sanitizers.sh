@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The unit and cli labels under AddressSanitizer + UBSan (preset `sanitize`: -O1 -g, a UBSan
-# finding stops the process, so the test fails). Not in CI: the build and the run together take
+# finding stops the process, so the test fails). Not in CI (CI runs only the unit label under clang's
+# sanitizers, preset ci-sanitize): the build and the run of both labels together take
 # longer than CI's budget on 2 cores (measured times in docs/validation.md).
 #   tools/validation/sanitizers.sh [jobs]
 set -euo pipefail
