@@ -176,7 +176,7 @@ add_test(NAME clients.python_example
                  ${CMAKE_CURRENT_BINARY_DIR}/clients_python_example)
 # LAMMPS reads what output.lammps writes: Debian's lmp (package lammps, scripts/install-deps) shears a
 # sheared frictional packing from shear_md's data file, as shear_md does from the same file; P and
-# sigma_xy must agree at step 0 (the positions alone, through our reader) and after 300 steps. A
+# sigma_xy must agree at step 0 (the positions alone, through our reader) and after the same 294 steps. A
 # missing lmp fails the test, as does a file that lmp rejects or warns about.
 add_executable(lammps_state clients/lammps_state.cpp)
 target_link_libraries(lammps_state PRIVATE grantherm::core)
