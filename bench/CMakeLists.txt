@@ -16,6 +16,23 @@ if(GRANTHERM_BUILD_BENCHMARKS)
   target_link_libraries(kernels PRIVATE grantherm::core benchmark::benchmark)
   target_compile_definitions(kernels PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   grantherm_set_warnings(kernels)
+
+  # simd_means: issue 26, step 1, the means of a SIMD pair loop (GCC vector extensions, xsimd).
+  # xsimd is optional and looked for here only, so the CI build never needs it.
+  # (Header only; Debian's xsimd CMake target drags in an xtl library that is not installed.)
+  find_path(GRANTHERM_XSIMD_INCLUDE_DIR xsimd/xsimd.hpp)
+  add_executable(simd_means simd_means.cpp)
+  target_link_libraries(simd_means PRIVATE grantherm::core benchmark::benchmark)
+  target_compile_definitions(simd_means PRIVATE GRANTHERM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  if(GRANTHERM_XSIMD_INCLUDE_DIR)
+    target_include_directories(simd_means SYSTEM PRIVATE ${GRANTHERM_XSIMD_INCLUDE_DIR})
+    target_compile_definitions(simd_means PRIVATE GRANTHERM_HAVE_XSIMD)
+  else()
+    message(STATUS "simd_means: xsimd not found, its xsimd kernels are left out")
+  endif()
+  grantherm_set_warnings(simd_means)
+  # 256/512-bit vectors in target-attributed functions: the ABI note is not a problem here.
+  target_compile_options(simd_means PRIVATE -Wno-psabi)
 endif()
 
 # scaling: cost per particle-step for N = 10³, 10⁴, 10⁵ (the frictional anchor packing tiled).
