@@ -107,7 +107,11 @@ struct Fixture {
         store.remap({}, list.pairs());
         (void)core::contact::accumulateContactForces<false>(law, data.particles, data.box, list, store, 0.0, 1e-9);
         referenceForce = data.particles.force;
+        const auto summary =
+            core::contact::accumulateContactForces<true>(law, data.particles, data.box, list, store, 0.0, 1e-9);
+        contacts = summary.contacts;
     }
+    core::Index contacts = 0;
 };
 
 Fixture& fixture()
@@ -132,11 +136,36 @@ void scatter(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& forc
     }
 }
 
+/// Pass 2, i-runs kept in registers: the list is sorted by i, so the additions to particle i of
+/// one run are summed in a register from its loaded value (the same additions in the same order as
+/// scatter(), hence the same bits) and stored once; only the j side goes through memory. This
+/// removes the store-to-load chain on f_i from slot to slot.
+void scatterRuns(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& force)
+{
+    double* f = force.data();
+    std::size_t s = 0;
+    while (s < soa.slots) {
+        const std::int32_t pi = soa.i[s];
+        const std::size_t i = 3 * static_cast<std::size_t>(pi);
+        double fx = f[i], fy = f[i + 1], fz = f[i + 2];
+        for (; s < soa.slots && soa.i[s] == pi; ++s) {
+            const std::size_t j = 3 * static_cast<std::size_t>(soa.j[s]);
+            fx += sf.fx[s];
+            fy += sf.fy[s];
+            fz += sf.fz[s];
+            f[j] -= sf.fx[s];
+            f[j + 1] -= sf.fy[s];
+            f[j + 2] -= sf.fz[s];
+        }
+        f[i] = fx, f[i + 1] = fy, f[i + 2] = fz;
+    }
+}
+
 // ---- GCC vector extensions. The kernel body is one macro, expanded once per target region: a
 // function must carry the target itself for the intrinsics (sqrt, rsqrt) to inline into it.
 // Rounding to the nearest integer by the 1.5·2⁵² trick (exact for |x| < 2⁵¹; no -ffast-math).
 #define GRANTHERM_GCCVEC_PASS1(V, M, W)                                                                            \
-    template <bool kShort, bool kRsqrt>                                                                            \
+    template <bool kShort, bool kRsqrt, bool kXyzw = false>                                                        \
     Extremes pass1(const SlotArrays& soa, const BoxLanes& bl, const double* pos, const double* vel, double modulus, \
                    double dampingRatio, double shearRate, SlotForces& out)                                         \
     {                                                                                                              \
@@ -145,6 +174,12 @@ void scatter(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& forc
         V maxRel = zero, maxStiff = zero;                                                                          \
         for (std::size_t s = 0; s < soa.padded; s += W) {                                                          \
             V xi, yi, zi, xj, yj, zj, uxi, uyi, uzi, uxj, uyj, uzj;                                                \
+            if constexpr (kXyzw) {                                                                                 \
+                gatherXyzw(pos, &soa.i[s], xi, yi, zi);                                                            \
+                gatherXyzw(pos, &soa.j[s], xj, yj, zj);                                                            \
+                gatherXyzw(vel, &soa.i[s], uxi, uyi, uzi);                                                         \
+                gatherXyzw(vel, &soa.j[s], uxj, uyj, uzj);                                                         \
+            } else                                                                                                 \
             for (std::size_t k = 0; k < W; ++k) {                                                                  \
                 const std::size_t a = 3 * static_cast<std::size_t>(soa.i[s + k]);                                  \
                 const std::size_t b = 3 * static_cast<std::size_t>(soa.j[s + k]);                                  \
@@ -225,12 +260,24 @@ typedef long long M __attribute__((vector_size(32)));
     y = y * (1.5 - half * y * y);
     return y;
 }
+/// x, y, z of particles idx[0..3] from an (x, y, z, pad) array: four 256-bit loads and a 4×4
+/// transpose (the pad lane is dropped) instead of twelve scalar loads and inserts.
+[[gnu::always_inline]] inline void gatherXyzw(const double* base, const std::int32_t* idx, V& x, V& y, V& z)
+{
+    const __m256d r0 = _mm256_loadu_pd(base + 4 * idx[0]), r1 = _mm256_loadu_pd(base + 4 * idx[1]);
+    const __m256d r2 = _mm256_loadu_pd(base + 4 * idx[2]), r3 = _mm256_loadu_pd(base + 4 * idx[3]);
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+    const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+    x = reinterpret_cast<V>(_mm256_permute2f128_pd(t0, t2, 0x20));
+    y = reinterpret_cast<V>(_mm256_permute2f128_pd(t1, t3, 0x20));
+    z = reinterpret_cast<V>(_mm256_permute2f128_pd(t0, t2, 0x31));
+}
 GRANTHERM_GCCVEC_PASS1(V, M, 4)
 } // namespace avx2
 #pragma GCC pop_options
 
 #pragma GCC push_options
-#pragma GCC target("avx512f")
+#pragma GCC target("avx2,fma,avx512f")
 namespace avx512 {
 typedef double V __attribute__((vector_size(64)));
 typedef long long M __attribute__((vector_size(64)));
@@ -243,6 +290,24 @@ typedef long long M __attribute__((vector_size(64)));
     y = y * (1.5 - half * y * y);
     y = y * (1.5 - half * y * y);
     return y;
+}
+/// As avx2::gatherXyzw for eight particles: two 4×4 transposes joined into 512-bit registers.
+[[gnu::always_inline]] inline void gatherXyzw(const double* base, const std::int32_t* idx, V& x, V& y, V& z)
+{
+    __m256d h[2][3];
+    for (int half = 0; half < 2; ++half) {
+        const std::int32_t* q = idx + 4 * half;
+        const __m256d r0 = _mm256_loadu_pd(base + 4 * q[0]), r1 = _mm256_loadu_pd(base + 4 * q[1]);
+        const __m256d r2 = _mm256_loadu_pd(base + 4 * q[2]), r3 = _mm256_loadu_pd(base + 4 * q[3]);
+        const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+        const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+        h[half][0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+        h[half][1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+        h[half][2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    }
+    x = reinterpret_cast<V>(_mm512_insertf64x4(_mm512_castpd256_pd512(h[0][0]), h[1][0], 1));
+    y = reinterpret_cast<V>(_mm512_insertf64x4(_mm512_castpd256_pd512(h[0][1]), h[1][1], 1));
+    z = reinterpret_cast<V>(_mm512_insertf64x4(_mm512_castpd256_pd512(h[0][2]), h[1][2], 1));
 }
 GRANTHERM_GCCVEC_PASS1(V, M, 8)
 } // namespace avx512
@@ -380,22 +445,58 @@ void scalar(benchmark::State& state)
     setErrorCounters(state, f.data.particles.force, f.referenceForce);
 }
 
-void twoPass(benchmark::State& state, Pass1 pass1)
+/// What a timed iteration does: both passes, or one of them (the breakdown).
+enum class Passes { both, first, second, bothRuns, secondRuns };
+
+/// Copies a 3×N array into an (x, y, z, 0) array of 4N doubles.
+void toXyzw(const Eigen::Matrix3Xd& a, std::vector<double>& out)
+{
+    out.resize(4 * static_cast<std::size_t>(a.cols()));
+    for (Eigen::Index p = 0; p < a.cols(); ++p) {
+        const auto q = 4 * static_cast<std::size_t>(p);
+        out[q] = a(0, p), out[q + 1] = a(1, p), out[q + 2] = a(2, p), out[q + 3] = 0.0;
+    }
+}
+
+/// @param xyzw pass 1 reads positions and velocities from (x, y, z, pad) copies; the copies are
+///        made inside the timed loop (an engine would keep that layout instead)
+void twoPass(benchmark::State& state, Pass1 pass1, bool xyzw, Passes passes)
 {
     Fixture& f = fixture();
     SlotForces sf;
     sf.fx.assign(f.soa.padded, 0.0), sf.fy.assign(f.soa.padded, 0.0), sf.fz.assign(f.soa.padded, 0.0);
     auto& particles = f.data.particles;
+    std::vector<double> pos4, vel4;
+    auto first = [&] {
+        const double* pos = particles.position.data();
+        const double* vel = particles.velocity.data();
+        if (xyzw) {
+            toXyzw(particles.position, pos4);
+            toXyzw(particles.velocity, vel4);
+            pos = pos4.data(), vel = vel4.data();
+        }
+        return pass1(f.soa, f.boxLanes, pos, vel, f.modulus, kDampingRatio, 0.0, sf);
+    };
+    const bool secondOnly = passes == Passes::second || passes == Passes::secondRuns;
+    if (secondOnly) (void)first();
     for (auto _ : state) {
         particles.force.setZero();
-        Extremes e = pass1(f.soa, f.boxLanes, particles.position.data(), particles.velocity.data(), f.modulus,
-                           kDampingRatio, 0.0, sf);
-        scatter(f.soa, sf, particles.force);
-        benchmark::DoNotOptimize(e);
+        if (!secondOnly) {
+            Extremes e = first();
+            benchmark::DoNotOptimize(e);
+        }
+        if (passes == Passes::both || passes == Passes::second) scatter(f.soa, sf, particles.force);
+        if (passes == Passes::bothRuns || passes == Passes::secondRuns) scatterRuns(f.soa, sf, particles.force);
         benchmark::ClobberMemory();
     }
     setRateCounters(state, f);
+    if (passes == Passes::first) scatter(f.soa, sf, particles.force);
     setErrorCounters(state, particles.force, f.referenceForce);
+}
+
+void reg(const char* name, Pass1 pass1, bool xyzw = false, Passes passes = Passes::both)
+{
+    benchmark::RegisterBenchmark(name, twoPass, pass1, xyzw, passes);
 }
 
 } // namespace
@@ -411,22 +512,36 @@ int main(int argc, char** argv)
                 "not found at configure time: the xsimd kernels are skipped"
 #endif
     );
-    std::printf("slots %zu, particles %td\n", fixture().soa.slots, static_cast<std::ptrdiff_t>(fixture().data.particles.size()));
+    std::printf("slots %zu (in contact %td), particles %td, Lees-Edwards offset %g of L_x\n", fixture().soa.slots,
+                static_cast<std::ptrdiff_t>(fixture().contacts), static_cast<std::ptrdiff_t>(fixture().data.particles.size()),
+                fixture().boxLanes.offset * fixture().boxLanes.invLx);
     benchmark::RegisterBenchmark("scalar", scalar);
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-        benchmark::RegisterBenchmark("gccvec4", twoPass, &avx2::pass1<false, false>);
-        benchmark::RegisterBenchmark("gccvec4Short", twoPass, &avx2::pass1<true, false>);
-        benchmark::RegisterBenchmark("gccvec4ShortRsqrt", twoPass, &avx2::pass1<true, true>);
-        benchmark::RegisterBenchmark("gccvec4Rsqrt", twoPass, &avx2::pass1<false, true>);
+        reg("gccvec4", &avx2::pass1<false, false>);
+        reg("gccvec4/pass1only", &avx2::pass1<false, false>, false, Passes::first);
+        reg("gccvec4/pass2only", &avx2::pass1<false, false>, false, Passes::second);
+        reg("gccvec4Short", &avx2::pass1<true, false>);
+        reg("gccvec4Rsqrt", &avx2::pass1<false, true>);
+        reg("gccvec4ShortRsqrt", &avx2::pass1<true, true>);
+        reg("gccvec4Xyzw", &avx2::pass1<false, false, true>, true);
+        reg("gccvec4Xyzw/pass1only", &avx2::pass1<false, false, true>, true, Passes::first);
+        reg("gccvec4XyzwShort", &avx2::pass1<true, false, true>, true);
+        reg("gccvec4/pass2runsOnly", &avx2::pass1<false, false>, false, Passes::secondRuns);
+        reg("gccvec4XyzwRuns", &avx2::pass1<false, false, true>, true, Passes::bothRuns);
+        reg("gccvec4XyzwShortRuns", &avx2::pass1<true, false, true>, true, Passes::bothRuns);
 #ifdef GRANTHERM_HAVE_XSIMD
-        benchmark::RegisterBenchmark("xsimdAvx2", twoPass, &xs::pass1<false>);
-        benchmark::RegisterBenchmark("xsimdAvx2Short", twoPass, &xs::pass1<true>);
+        reg("xsimdAvx2", &xs::pass1<false>);
+        reg("xsimdAvx2Short", &xs::pass1<true>);
 #endif
     }
     if (__builtin_cpu_supports("avx512f")) {
-        benchmark::RegisterBenchmark("gccvec8", twoPass, &avx512::pass1<false, false>);
-        benchmark::RegisterBenchmark("gccvec8Short", twoPass, &avx512::pass1<true, false>);
-        benchmark::RegisterBenchmark("gccvec8ShortRsqrt", twoPass, &avx512::pass1<true, true>);
+        reg("gccvec8", &avx512::pass1<false, false>);
+        reg("gccvec8Short", &avx512::pass1<true, false>);
+        reg("gccvec8ShortRsqrt", &avx512::pass1<true, true>);
+        reg("gccvec8Xyzw", &avx512::pass1<false, false, true>, true);
+        reg("gccvec8XyzwShort", &avx512::pass1<true, false, true>, true);
+        reg("gccvec8XyzwRuns", &avx512::pass1<false, false, true>, true, Passes::bothRuns);
+        reg("gccvec8XyzwShortRuns", &avx512::pass1<true, false, true>, true, Passes::bothRuns);
     }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
