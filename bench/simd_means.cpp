@@ -161,6 +161,10 @@ void scatterRuns(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& 
     }
 }
 
+// The sums r² and v·n are associated as x + (y + z): Eigen's unrolled scalar reduction of a
+// 3-vector (libcore builds with EIGEN_DONT_VECTORIZE) splits it so, and the same order gives the
+// scalar loop's bits.
+
 // ---- GCC vector extensions. The kernel body is one macro, expanded once per target region: a
 // function must carry the target itself for the intrinsics (sqrt, rsqrt) to inline into it.
 // Rounding to the nearest integer by the 1.5·2⁵² trick (exact for |x| < 2⁵¹; no -ffast-math).
@@ -199,7 +203,7 @@ void scatterRuns(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& 
             dx -= ((dx * bl.invLx + magic) - magic) * bl.lx;                                                       \
             dz -= ((dz * bl.invLz + magic) - magic) * bl.lz;                                                       \
             const V dvx = uxi - uxj + shearRate * dy, dvy = uyi - uyj, dvz = uzi - uzj;                            \
-            const V r2 = dx * dx + dy * dy + dz * dz;                                                              \
+            const V r2 = dx * dx + (dy * dy + dz * dz);                                                              \
             const M in = r2 < cd * cd;                                                                             \
             V r, inv;                                                                                              \
             if constexpr (kRsqrt) {                                                                                \
@@ -211,7 +215,7 @@ void scatterRuns(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& 
             }                                                                                                      \
             const V overlap = in ? cd - r : zero;                                                                  \
             const V nx = dx * inv, nyv = dy * inv, nz = dz * inv;                                                  \
-            const V vn = dvx * nx + dvy * nyv + dvz * nz;                                                          \
+            const V vn = dvx * nx + (dvy * nyv + dvz * nz);                                                          \
             V fn, k;                                                                                               \
             if constexpr (kShort) {                                                                                \
                 V sqrtR, damp;                                                                                     \
@@ -364,13 +368,13 @@ Extremes pass1(const SlotArrays& soa, const BoxLanes& bl, const double* pos, con
         dx -= xsimd::nearbyint(dx * bl.invLx) * bl.lx;
         dz -= xsimd::nearbyint(dz * bl.invLz) * bl.lz;
         const B dvx = ld(6) - ld(9) + shearRate * dy, dvy = ld(7) - ld(10), dvz = ld(8) - ld(11);
-        const B r2 = dx * dx + dy * dy + dz * dz;
+        const B r2 = dx * dx + (dy * dy + dz * dz);
         const auto in = r2 < cd * cd;
         const B r = xsimd::sqrt(r2);
         const B inv = 1.0 / r;
         const B overlap = xsimd::select(in, cd - r, zero);
         const B nx = dx * inv, nyv = dy * inv, nz = dz * inv;
-        const B vn = dvx * nx + dvy * nyv + dvz * nz;
+        const B vn = dvx * nx + (dvy * nyv + dvz * nz);
         B fn, k;
         if constexpr (kShort) {
             const B root = xsimd::sqrt(overlap);
@@ -418,6 +422,7 @@ void setErrorCounters(benchmark::State& state, const Eigen::Matrix3Xd& force, co
     mean /= static_cast<double>(reference.cols());
     state.counters["max_rel_err"] = maxRel;
     state.counters["max_err_over_mean_F"] = maxAbs / mean;
+    state.counters["particles_not_bit_identical"] = static_cast<double>((force.array() != reference.array()).colwise().any().count());
 }
 
 void setRateCounters(benchmark::State& state, const Fixture& f)
