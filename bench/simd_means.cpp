@@ -249,6 +249,19 @@ void scatterRuns(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& 
         return e;                                                                                                  \
     }
 
+/// One lane, baseline ISA: the same two-pass code without SIMD, to tell the split from the lanes.
+namespace lane1 {
+typedef double V __attribute__((vector_size(8)));
+typedef long long M __attribute__((vector_size(8)));
+[[gnu::always_inline]] inline V vsqrt(V x) { return V{std::sqrt(x[0])}; }
+[[gnu::always_inline]] inline V rsqrtNewton(V x) { return V{1.0 / std::sqrt(x[0])}; }
+[[gnu::always_inline]] inline void gatherXyzw(const double* base, const std::int32_t* idx, V& x, V& y, V& z)
+{
+    x = V{base[4 * idx[0]]}, y = V{base[4 * idx[0] + 1]}, z = V{base[4 * idx[0] + 2]};
+}
+GRANTHERM_GCCVEC_PASS1(V, M, 1)
+} // namespace lane1
+
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 namespace avx2 {
@@ -521,6 +534,9 @@ int main(int argc, char** argv)
                 static_cast<std::ptrdiff_t>(fixture().contacts), static_cast<std::ptrdiff_t>(fixture().data.particles.size()),
                 fixture().boxLanes.offset * fixture().boxLanes.invLx);
     benchmark::RegisterBenchmark("scalar", scalar);
+    reg("twoPass1lane", &lane1::pass1<false, false>);
+    reg("twoPass1laneRuns", &lane1::pass1<false, false>, false, Passes::bothRuns);
+    reg("twoPass1laneXyzwRuns", &lane1::pass1<false, false, true>, true, Passes::bothRuns);
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
         reg("gccvec4", &avx2::pass1<false, false>);
         reg("gccvec4/pass1only", &avx2::pass1<false, false>, false, Passes::first);
