@@ -30,6 +30,17 @@ if(GRANTHERM_BUILD_BENCHMARKS)
   else()
     message(STATUS "simd_means: xsimd not found, its xsimd kernels are left out")
   endif()
+  # Highway (optional, also looked for here only): the file includes itself once per target.
+  find_path(GRANTHERM_HWY_INCLUDE_DIR hwy/highway.h)
+  find_library(GRANTHERM_HWY_LIBRARY hwy)
+  if(GRANTHERM_HWY_INCLUDE_DIR AND GRANTHERM_HWY_LIBRARY)
+    target_include_directories(simd_means SYSTEM PRIVATE ${GRANTHERM_HWY_INCLUDE_DIR})
+    target_link_libraries(simd_means PRIVATE ${GRANTHERM_HWY_LIBRARY})
+    target_compile_definitions(simd_means PRIVATE GRANTHERM_HAVE_HWY
+                               GRANTHERM_SIMD_MEANS_SELF="${CMAKE_CURRENT_SOURCE_DIR}/simd_means.cpp")
+  else()
+    message(STATUS "simd_means: Highway not found, its kernels are left out")
+  endif()
   grantherm_set_warnings(simd_means)
   # 256/512-bit vectors in target-attributed functions: the ABI note is not a problem here.
   target_compile_options(simd_means PRIVATE -Wno-psabi)

@@ -12,6 +12,8 @@
 ///   ...Rsqrt        and 1/r from a single-precision rsqrt plus Newton steps (r = r²·(1/r)).
 /// Measurement only: nothing here is used by the engine. Run as
 ///   build-bench/bench/simd_means --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#ifndef GRANTHERM_SIMD_MEANS_COMMON
+#define GRANTHERM_SIMD_MEANS_COMMON
 #include "core/contact/contact_forces.hpp"
 #include "core/io/lammps_data.hpp"
 #include "core/simulation.hpp"
@@ -119,6 +121,85 @@ Fixture& fixture()
     static Fixture f;
     return f;
 }
+
+} // namespace
+#endif
+
+// ---- Highway: this file includes itself once per target through hwy/foreach_target.h; the part
+// above is compiled once (its guard), the Highway kernel once per target, the rest once (HWY_ONCE).
+#ifdef GRANTHERM_HAVE_HWY
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE GRANTHERM_SIMD_MEANS_SELF
+#include <hwy/foreach_target.h> // IWYU pragma: keep
+#include <hwy/highway.h>
+HWY_BEFORE_NAMESPACE();
+namespace hwykernel {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <bool kShort>
+Extremes pass1(const SlotArrays& soa, const BoxLanes& bl, const double* pos, const double* vel, double modulus,
+               double dampingRatio, double shearRate, SlotForces& out)
+{
+    const hn::ScalableTag<double> d;
+    const std::size_t w = hn::Lanes(d);
+    const auto zero = hn::Zero(d);
+    auto maxRel = zero, maxStiff = zero;
+    HWY_ALIGN double g[12][kMaxLanes];
+    for (std::size_t s = 0; s < soa.padded; s += w) {
+        for (std::size_t k = 0; k < w; ++k) {
+            const std::size_t a = 3 * static_cast<std::size_t>(soa.i[s + k]);
+            const std::size_t b = 3 * static_cast<std::size_t>(soa.j[s + k]);
+            for (std::size_t c = 0; c < 3; ++c) {
+                g[c][k] = pos[a + c];
+                g[3 + c][k] = pos[b + c];
+                g[6 + c][k] = vel[a + c];
+                g[9 + c][k] = vel[b + c];
+            }
+        }
+        auto ld = [&](int c) { return hn::Load(d, g[c]); };
+        const auto cd = hn::LoadU(d, &soa.contactDistance[s]);
+        auto dx = ld(0) - ld(3), dy = ld(1) - ld(4), dz = ld(2) - ld(5);
+        const auto ny = hn::Round(dy * hn::Set(d, bl.invLy));
+        dy = dy - ny * hn::Set(d, bl.ly);
+        dx = dx - ny * hn::Set(d, bl.offset);
+        dx = dx - hn::Round(dx * hn::Set(d, bl.invLx)) * hn::Set(d, bl.lx);
+        dz = dz - hn::Round(dz * hn::Set(d, bl.invLz)) * hn::Set(d, bl.lz);
+        const auto dvx = ld(6) - ld(9) + hn::Set(d, shearRate) * dy, dvy = ld(7) - ld(10), dvz = ld(8) - ld(11);
+        const auto r2 = dx * dx + (dy * dy + dz * dz);
+        const auto in = hn::Lt(r2, cd * cd);
+        const auto r = hn::Sqrt(r2);
+        const auto inv = hn::Set(d, 1.0) / r;
+        const auto overlap = hn::IfThenElseZero(in, cd - r);
+        const auto nx = dx * inv, nyv = dy * inv, nz = dz * inv;
+        const auto vn = dvx * nx + (dvy * nyv + dvz * nz);
+        hn::Vec<decltype(d)> fn, k;
+        if constexpr (kShort) {
+            const auto root = hn::Sqrt(overlap);
+            k = hn::Set(d, 2.0 * modulus) * hn::LoadU(d, &soa.sqrtEffectiveRadius[s]) * root;
+            fn = hn::Set(d, 2.0 / 3.0) * k * overlap + hn::LoadU(d, &soa.dampingFactor[s]) * hn::Sqrt(root) * vn;
+        } else {
+            k = hn::Set(d, 2.0 * modulus) * hn::Sqrt(hn::LoadU(d, &soa.effectiveRadius[s]) * overlap);
+            fn = hn::Set(d, 2.0 / 3.0) * k * overlap +
+                 hn::Set(d, -2.0 * dampingRatio) * hn::Sqrt(hn::LoadU(d, &soa.effectiveMass[s]) * k) * vn;
+        }
+        fn = hn::Max(fn, zero);
+        hn::StoreU(hn::IfThenElseZero(in, fn * nx), d, &out.fx[s]);
+        hn::StoreU(hn::IfThenElseZero(in, fn * nyv), d, &out.fy[s]);
+        hn::StoreU(hn::IfThenElseZero(in, fn * nz), d, &out.fz[s]);
+        maxRel = hn::Max(maxRel, overlap * hn::LoadU(d, &soa.inverseContactDistance[s]));
+        maxStiff = hn::Max(maxStiff, k * hn::LoadU(d, &soa.inverseEffectiveMass[s]));
+    }
+    return {hn::GetLane(hn::MaxOfLanes(d, maxRel)), hn::GetLane(hn::MaxOfLanes(d, maxStiff))};
+}
+
+} // namespace HWY_NAMESPACE
+} // namespace hwykernel
+HWY_AFTER_NAMESPACE();
+#endif
+
+#if !defined(GRANTHERM_HAVE_HWY) || HWY_ONCE
+namespace {
 
 /// Pass 2: the serial scatter in slot order (the same order of additions as the scalar loop).
 void scatter(const SlotArrays& soa, const SlotForces& sf, Eigen::Matrix3Xd& force)
@@ -535,6 +616,21 @@ int main(int argc, char** argv)
                 fixture().boxLanes.offset * fixture().boxLanes.invLx);
     benchmark::RegisterBenchmark("scalar", scalar);
     reg("twoPass1lane", &lane1::pass1<false, false>);
+#ifdef GRANTHERM_HAVE_HWY
+#if HWY_TARGETS & HWY_AVX2
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+        reg("hwyAvx2", &hwykernel::N_AVX2::pass1<false>);
+        reg("hwyAvx2Short", &hwykernel::N_AVX2::pass1<true>);
+    }
+#endif
+#if HWY_TARGETS & HWY_AVX3
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512bw")) {
+        reg("hwyAvx3", &hwykernel::N_AVX3::pass1<false>);
+        reg("hwyAvx3Short", &hwykernel::N_AVX3::pass1<true>);
+    }
+#endif
+#endif
     reg("twoPass1laneRuns", &lane1::pass1<false, false>, false, Passes::bothRuns);
     reg("twoPass1laneXyzwRuns", &lane1::pass1<false, false, true>, true, Passes::bothRuns);
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
@@ -568,3 +664,5 @@ int main(int argc, char** argv)
     benchmark::Shutdown();
     return 0;
 }
+
+#endif
