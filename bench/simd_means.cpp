@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// Issue 26, step 1: which means for a SIMD pair loop? The frictionless Hertz normal force (elastic
-/// + the damping of hertz.hpp) on the frictionless anchor packing, written five ways and timed
+/// + the damping of hertz.hpp) on the frictionless anchor packing, written several ways and timed
 /// against the scalar pair loop of libcore:
 ///   scalar          accumulateContactForces<false>(FrictionlessHertz), the reference;
 ///   gccvec<W>       two passes: per-slot forces into structure-of-arrays buffers with GCC vector
@@ -9,7 +9,11 @@
 ///   xsimd           the same pass 1 with xsimd::batch<double, xsimd::avx2>;
 ///   ...Short        the root chain shortened: a = √R*·√δ with √R* per pair, F_el ∝ δ√δ, and
 ///                   √(m* k_n) = c·√(√δ) with c = √(2E* m* √R*) per pair;
-///   ...Rsqrt        and 1/r from a single-precision rsqrt plus Newton steps (r = r²·(1/r)).
+///   ...Rsqrt        and 1/r from a single-precision rsqrt plus Newton steps (r = r²·(1/r));
+///   ...Xyzw         positions and velocities read as (x, y, z, pad) rows, transposed in registers;
+///   ...Runs         pass 2 keeps each run of equal i in registers;
+///   hwy...          pass 1 with Highway (AVX2 and AVX3 targets), when found;
+///   twoPass1lane    the two-pass code with one lane (baseline ISA), to tell the split from SIMD.
 /// Measurement only: nothing here is used by the engine. Run as
 ///   build-bench/bench/simd_means --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #ifndef GRANTHERM_SIMD_MEANS_COMMON
