@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # libFuzzer targets for the readers (GRANTHERM_BUILD_FUZZERS, clang; presets fuzz and ci-sanitize).
 # Each target is a CTest test of the label fuzz: GRANTHERM_FUZZ_TIME seconds of fuzzing from the
-# seeds (60 in the fuzz preset, 5 in CI's ci-sanitize), failing on a crash, a sanitizer report, a
+# seeds (60 in the fuzz preset, 3 in CI's ci-sanitize), failing on a crash, a sanitizer report, a
 # leak or a hang (-timeout: 10 s for one input). New
 # inputs are kept in the build tree (fuzz-corpus/<name>), so runs build on each other; crashing
 # inputs go to fuzz-artifacts/. A longer run: build-fuzz/tests/fuzz/<target> -max_total_time=600
